@@ -1,0 +1,25 @@
+# toonflect: the two commands a new user runs are `make verify` and `make test`.
+.PHONY: setup verify test pack check bench clean
+PY := .venv/bin/python
+TOONFLECT := .venv/bin/toonflect
+
+setup:
+	@bash scripts/setup.sh
+
+# Build and validate the whole pack, then render every canonical scene on every runtime and
+# compare with the reference runtime and the committed goldens (report: build/report/index.html).
+verify: setup
+	$(TOONFLECT) build
+	$(TOONFLECT) verify
+
+test: setup
+	$(PY) -m pytest -q -n auto $(PYTEST_ARGS)
+
+check: setup
+	$(TOONFLECT) build --check
+
+bench: setup
+	$(PY) bench/bench_build.py
+
+clean:
+	rm -rf build

@@ -1,0 +1,93 @@
+"""The harness's commands, registered on the `toonflect` CLI: runtimes, render, verify."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from toonflect.errors import UsageError
+
+
+def _runtimes(specs) -> list[str]:
+    from .runtimes import RUNTIMES
+    names = []
+    for spec in specs or []:
+        for n in filter(None, (s.strip() for s in spec.split(","))):
+            if n not in RUNTIMES:
+                raise UsageError(f"--runtime {n}: unknown runtime (known: {', '.join(RUNTIMES)})")
+            names.append(n)
+    return names or list(RUNTIMES)
+
+
+def _scenes(specs) -> list[str]:
+    from .scenes import canonical
+    out = [s for spec in specs or [] for s in spec.split(",") if s.strip()]
+    return out or canonical()
+
+
+def _scene_errors(fn):
+    """SceneError / PlanError / ExecutorError become one-line usage errors."""
+    import functools
+
+    @functools.wraps(fn)
+    def wrapper(*a, **k):
+        from .scene import SceneError          # imported late: `toonflect build` never pays numpy's import
+        try:
+            return fn(*a, **k)
+        except SceneError as e:
+            raise UsageError(str(e)) from None
+    return wrapper
+
+
+def register(cli):
+    @cli.command("runtimes")
+    def runtimes_cmd():
+        """List the runtimes and whether each can run on this machine."""
+        from .runtimes import RUNTIMES, REFERENCE
+        for name, rt in RUNTIMES.items():
+            ok, why = rt.available()
+            ref = " (reference)" if name == REFERENCE else ""
+            click.echo(f"{name:16} {rt.target:10} {'yes' if ok else 'no':4} {why if not ok else ''}{ref}".rstrip())
+
+    @cli.command()
+    @click.option("--scene", "scenes", multiple=True, metavar="NAME|PATH", help="Scene (default: all canonical scenes).")
+    @click.option("--runtime", "runtime_specs", multiple=True, metavar="R", help="Runtime (default: all).")
+    @click.option("--out", type=click.Path(path_type=Path), required=True)
+    @click.option("--no-skip", is_flag=True, help="Run every pass and draw, even those the image does not need.")
+    @click.option("--validation", is_flag=True, help="Enable API validation (Vulkan layers, GL debug output).")
+    @_scene_errors
+    def render(scenes, runtime_specs, out, no_skip, validation):
+        """Render scenes to DIR/<scene>/<runtime>/<frame>.png with per-pass timings."""
+        from .render import render_scene
+        failed = False
+        for spec in _scenes(scenes):
+            run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
+                               log=lambda m: click.echo(m, err=True))
+            sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
+            click.echo(f"{run.scene}: {len(run.images)} runtimes rendered, {sk} passes/draws skipped "
+                       f"(see {Path(out) / run.scene / 'plan.json'})")
+            failed |= bool(run.errors)
+        sys.exit(1 if failed else 0)
+
+    @cli.command()
+    @click.option("--scene", "scenes", multiple=True, metavar="NAME|PATH")
+    @click.option("--runtime", "runtime_specs", multiple=True, metavar="R")
+    @click.option("--bless", is_flag=True, help="Write the rendered images as the new goldens.")
+    @click.option("--validation/--no-validation", default=False, help="Enable API validation.")
+    @_scene_errors
+    def verify(scenes, runtime_specs, bless, validation):
+        """Render, compare with the reference runtime and the goldens, write build/report/index.html."""
+        from .render import verify as run_verify
+        from toonflect.paths import BUILD
+        ok, checks = run_verify(_scenes(scenes), _runtimes(runtime_specs), bless=bless, validation=validation,
+                                log=lambda m: click.echo(m, err=True))
+        bad = [c for c in checks if c.failures]
+        for c in bad:
+            where = f"{c.scene} / {c.runtime}" + (f" / frame {c.frame:03d}" if c.frame >= 0 else "")
+            click.echo(f"FAIL {where} vs {c.against}: {'; '.join(c.failures)}", err=True)
+        click.echo(f"{len(checks) - len(bad)}/{len(checks)} comparisons within thresholds; report: {BUILD / 'report' / 'index.html'}")
+        if bless:
+            click.echo("goldens written under tests/golden/")
+        sys.exit(0 if ok else 1)

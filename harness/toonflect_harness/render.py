@@ -1,0 +1,184 @@
+"""`toonflect render` and `toonflect verify`: scenes in, images, timings and verdicts out.
+
+render: scene -> plan (planner.decide) -> FrameScript (planner.emit) -> for each runtime,
+prepare its script (runtimes.prepare) and execute it -> `DIR/<scene>/<runtime>/<frame>.png`
+and `DIR/<scene>/<runtime>/timings.json`, plus `DIR/<scene>/plan.json` (passes run and
+skipped, variants used).
+verify: render every scene on every runtime; compare each runtime with the reference runtime
+(this machine, goal: bit-exact) and with the goldens in tests/golden/<scene>/<runtime>/;
+write build/report/index.html; fail when any comparison is over its threshold (data:
+tests/golden/thresholds.toml) or a golden is missing. `--bless` writes the goldens instead.
+"""
+from __future__ import annotations
+
+import html
+import json
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from toonflect.cache import Cache
+from toonflect.paths import BUILD, GOLDEN, TARGETS, cache_dir
+
+from . import compare as cmp
+from . import planner, runtimes
+from .result import ExecutorError
+from .scenes import resolve_scene
+
+
+@dataclass
+class SceneRun:
+    scene: str
+    plan_summary: dict
+    images: dict[str, list] = field(default_factory=dict)        # runtime -> frames
+    timings: dict[str, dict] = field(default_factory=dict)
+    errors: dict[str, str] = field(default_factory=dict)         # runtime -> why it did not render
+    validation: dict[str, list[str]] = field(default_factory=dict)
+
+
+def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
+                 validation: bool = False, pack: Path = TARGETS, pool=None, log=print) -> SceneRun:
+    scene = resolve_scene(spec)
+    plan = planner.decide(scene, skip=skip)
+    emitted = planner.emit(plan, planner.Manifest(pack))
+    sdir = Path(out) / scene.name
+    script_dir = planner.write(emitted, sdir / "_script")
+    (sdir / "plan.json").write_text(json.dumps(emitted.summary, indent=1) + "\n")
+    run = SceneRun(scene.name, emitted.summary)
+    cache = Cache(cache_dir())
+    for name in runtime_names:
+        rt = runtimes.RUNTIMES[name]
+        ok, why = rt.available()
+        if not ok:
+            run.errors[name] = f"unavailable: {why}"
+            log(f"  {scene.name} / {name}: unavailable ({why})")
+            continue
+        rdir = sdir / name
+        try:
+            t0 = time.perf_counter()
+            prepared = runtimes.prepare(rt, emitted.script, script_dir, sdir / f"_script.{name}", pool, cache)
+            t1 = time.perf_counter()
+            res = rt.module().execute(prepared, validation=validation, **rt.kwargs)
+        except (ExecutorError, RuntimeError, OSError) as e:
+            run.errors[name] = str(e).splitlines()[0] if str(e) else type(e).__name__
+            log(f"  {scene.name} / {name}: FAILED: {run.errors[name]}")
+            continue
+        if rdir.exists():
+            shutil.rmtree(rdir)
+        for i, img in enumerate(res.images):
+            cmp.write_png(rdir / f"{i:03d}.png", img)
+        timings = dict(res.timings, prepare_ms=(t1 - t0) * 1000.0, device=res.device)
+        (rdir / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
+        run.images[name] = res.images
+        run.timings[name] = timings
+        run.validation[name] = list(res.validation_messages)
+    return run
+
+
+# ------------------------------------------------------------------------------- verify
+@dataclass
+class Check:
+    scene: str
+    runtime: str
+    frame: int
+    against: str                      # "reference" | "golden"
+    metrics: dict | None
+    failures: list[str]
+    images: dict = field(default_factory=dict)   # role -> path relative to the report
+
+
+def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = False, out: Path = BUILD / "render",
+           report_dir: Path = BUILD / "report", golden_dir: Path = GOLDEN, skip: bool = True,
+           validation: bool = False, log=print) -> tuple[bool, list[Check]]:
+    th = cmp.load_thresholds(golden_dir / "thresholds.toml")
+    checks: list[Check] = []
+    runs: list[SceneRun] = []
+    if report_dir.exists():
+        shutil.rmtree(report_dir)
+    (report_dir / "img").mkdir(parents=True)
+    names = list(runtime_names)
+    if runtimes.REFERENCE not in names:
+        names = [runtimes.REFERENCE] + names
+    for spec in scene_specs:
+        log(f"{spec}: rendering on {len(names)} runtimes")
+        run = render_scene(spec, names, out, skip=skip, validation=validation, log=log)
+        runs.append(run)
+        ref = run.images.get(runtimes.REFERENCE)
+        for i, img in enumerate(ref or []):
+            cmp.write_png(report_dir / "img" / run.scene / runtimes.REFERENCE / f"{i:03d}.actual.png", img)
+        for rt in runtime_names:
+            if rt in run.errors:
+                checks.append(Check(run.scene, rt, -1, "render", None, [run.errors[rt]]))
+                continue
+            if run.validation.get(rt):
+                checks.append(Check(run.scene, rt, -1, "validation", None,
+                                    [f"{len(run.validation[rt])} validation messages, first: {run.validation[rt][0]}"]))
+            for i, img in enumerate(run.images[rt]):
+                gpath = golden_dir / run.scene / rt / f"{i:03d}.png"
+                tag = f"{run.scene}/{rt}/{i:03d}"
+                actual = report_dir / "img" / f"{tag}.actual.png"
+                cmp.write_png(actual, img)
+                if bless:
+                    cmp.write_png(gpath, img)
+                if rt != runtimes.REFERENCE and ref is not None:
+                    c = cmp.compare(ref[i], img, th["default"]["reference"]["pixel_threshold"], want_map=True)
+                    lim = cmp.limits_for(th, run.scene, rt, "reference")
+                    diff = report_dir / "img" / f"{tag}.vs-reference.png"
+                    cmp.write_png(diff, c.error_map)
+                    checks.append(Check(run.scene, rt, i, "reference", c.metrics(), c.failures(lim),
+                                        {"expected": f"img/{run.scene}/{runtimes.REFERENCE}/{i:03d}.actual.png",
+                                         "actual": f"img/{tag}.actual.png", "difference": f"img/{tag}.vs-reference.png"}))
+                if not gpath.exists():
+                    checks.append(Check(run.scene, rt, i, "golden", None, [
+                        f"no golden {gpath.relative_to(golden_dir.parent.parent) if golden_dir.is_relative_to(golden_dir.parent.parent) else gpath}; "
+                        f"bless it with `toonflect verify --scene {run.scene} --runtime {rt} --bless`"]))
+                    continue
+                gold = cmp.read_png(gpath)
+                lim = cmp.limits_for(th, run.scene, rt, "golden")
+                try:
+                    c = cmp.compare(gold, img, lim["pixel_threshold"], want_map=True)
+                except ValueError as e:
+                    checks.append(Check(run.scene, rt, i, "golden", None, [str(e)]))
+                    continue
+                gcopy = report_dir / "img" / f"{tag}.golden.png"
+                cmp.write_png(gcopy, gold)
+                diff = report_dir / "img" / f"{tag}.vs-golden.png"
+                cmp.write_png(diff, c.error_map)
+                checks.append(Check(run.scene, rt, i, "golden", c.metrics(), c.failures(lim),
+                                    {"expected": f"img/{tag}.golden.png", "actual": f"img/{tag}.actual.png",
+                                     "difference": f"img/{tag}.vs-golden.png"}))
+    write_report(report_dir, runs, checks, runtime_names)
+    ok = all(not c.failures for c in checks)
+    return ok, checks
+
+
+def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], runtime_names: list[str]) -> Path:
+    e = html.escape
+    rows = []
+    bad = sum(1 for c in checks if c.failures)
+    rows.append(f"<h1>toonflect verify</h1><p>{len(checks)} comparisons, {bad} over threshold.</p>")
+    rows.append("<table class=summary><tr><th>scene</th>" + "".join(f"<th>{e(r)}</th>" for r in runtime_names) + "</tr>")
+    for run in runs:
+        cells = []
+        for rt in runtime_names:
+            cs = [c for c in checks if c.scene == run.scene and c.runtime == rt]
+            fails = [c for c in cs if c.failures]
+            worst = max((c.metrics["max_abs"] for c in cs if c.metrics), default=0)
+            cls = "fail" if fails else "pass"
+            cells.append(f"<td class={cls}>{'FAIL' if fails else 'ok'}<br><small>max diff {worst}</small></td>")
+        rows.append(f"<tr><td>{e(run.scene)}</td>{''.join(cells)}</tr>")
+    rows.append("</table>")
+    for run in runs:
+        rows.append(f"<h2>{e(run.scene)}</h2><pre>{e(json.dumps(run.plan_summary, indent=1))}</pre>")
+        for c in [c for c in checks if c.scene == run.scene]:
+            head = f"{e(c.runtime)} frame {c.frame} vs {e(c.against)}"
+            status = "<b class=fail>" + e("; ".join(c.failures)) + "</b>" if c.failures else "<span class=pass>within thresholds</span>"
+            figs = e(json.dumps(c.metrics)) if c.metrics else ""
+            imgs = "".join(f"<figure><img src='{e(p)}'><figcaption>{e(role)}</figcaption></figure>" for role, p in c.images.items())
+            rows.append(f"<div class=check><h3>{head}</h3><p>{status} <code>{figs}</code></p>{imgs}</div>")
+    style = ("body{font-family:sans-serif} .fail{color:#b00} .pass{color:#070} td,th{border:1px solid #ccc;padding:4px}"
+             " figure{display:inline-block;margin:4px} img{image-rendering:pixelated;border:1px solid #888}")
+    path = report_dir / "index.html"
+    path.write_text(f"<!doctype html><meta charset=utf-8><title>toonflect verify</title><style>{style}</style>{''.join(rows)}\n")
+    return path

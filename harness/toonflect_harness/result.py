@@ -1,0 +1,18 @@
+"""What every executor returns, and the one error type it raises (docs/framescript.md)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+class ExecutorError(RuntimeError):
+    """A runtime could not run a FrameScript; the message says which resource or call failed."""
+
+
+@dataclass
+class Result:
+    images: list[np.ndarray]                      # one H x W x 4 uint8 per frame, row 0 = top
+    timings: dict                                 # {"pipeline_create_ms", "frames": [...]} 
+    device: str = ""                              # adapter / renderer name
+    validation_messages: list[str] = field(default_factory=list)

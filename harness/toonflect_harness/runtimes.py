@@ -1,0 +1,122 @@
+"""The runtimes: each target rendered by something that really runs it.
+
+| runtime          | target     | how                                                               |
+| vulkan-spirv     | spirv      | exec_vulkan on lavapipe (the reference)                           |
+| vulkan-wgsl      | wgsl       | the WGSL compiled back to SPIR-V by naga, exec_vulkan              |
+| wgpu-wgsl        | wgsl       | exec_wgpu: wgpu-native through wgpu-py, on lavapipe               |
+| dawn-wgsl        | wgsl       | exec_dawn: Dawn (npm webgpu, tint inside), GLES backend            |
+| vulkan-hlsl      | hlsl       | the HLSL compiled to SPIR-V by glslang's HLSL front end, exec_vulkan |
+| gles-glsl300es   | glsl300es  | exec_gles: OpenGL ES 3.2 through EGL, the text as shipped         |
+| gles-glsl310es   | glsl310es  | exec_gles, as above                                               |
+
+`prepare(runtime, script_dir, out_dir)` writes the FrameScript that runtime executes: the
+same resources and passes, with each shader module reduced to that runtime's entry. For the
+two round trips (vulkan-wgsl, vulkan-hlsl) the SPIR-V is made here, through the native
+compiler, with the rewrites docs/targets/hlsl.md lists applied on the way in only.
+"""
+from __future__ import annotations
+
+import base64
+import hashlib
+import importlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REFERENCE = "vulkan-spirv"
+
+
+@dataclass(frozen=True)
+class Runtime:
+    name: str
+    target: str
+    executor: str
+    roundtrip: str | None = None            # native op that turns the target into SPIR-V
+    kwargs: dict = field(default_factory=dict)
+
+    def module(self):
+        return importlib.import_module(f"toonflect_harness.{self.executor}")
+
+    def available(self) -> tuple[bool, str]:
+        try:
+            mod = self.module()
+        except Exception as e:  # a missing optional dependency is a reason, not a crash
+            return False, f"cannot import {self.executor}: {e}"
+        return mod.available()
+
+
+RUNTIMES = {r.name: r for r in [
+    Runtime("vulkan-spirv", "spirv", "exec_vulkan"),
+    Runtime("vulkan-wgsl", "wgsl", "exec_vulkan", roundtrip="wgsl_to_spirv"),
+    Runtime("wgpu-wgsl", "wgsl", "exec_wgpu"),
+    Runtime("dawn-wgsl", "wgsl", "exec_dawn"),
+    Runtime("vulkan-hlsl", "hlsl", "exec_vulkan", roundtrip="hlsl_to_spirv"),
+    Runtime("gles-glsl300es", "glsl300es", "exec_gles", kwargs={"glsl": "glsl300es"}),
+    Runtime("gles-glsl310es", "glsl310es", "exec_gles", kwargs={"glsl": "glsl310es"}),
+]}
+
+
+def _native_stage(stage: str) -> str:
+    return {"vertex": "vert", "fragment": "frag", "compute": "comp"}[stage]
+
+
+def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=None, cache=None) -> Path:
+    """Write `out_dir/frame.json` for runtime `rt` (blob paths made absolute)."""
+    s = json.loads(json.dumps(script))
+    for section in ("textures", "buffers"):
+        for res in s[section].values():
+            if res.get("data"):
+                res["data"] = str((script_dir / res["data"]).resolve())
+    for fr in s["frames"]:
+        fr["buffers"] = {k: str((script_dir / v).resolve()) for k, v in fr["buffers"].items()}
+    todo = []
+    for key, mod in s["shader_modules"].items():
+        entry = mod.get(rt.target)
+        if entry is None:
+            raise RuntimeError(f"shader module {key} has no {rt.target} output in the pack")
+        if rt.roundtrip:
+            todo.append((key, mod, entry))
+        else:
+            s["shader_modules"][key] = {"stage": mod["stage"], ("spirv" if rt.target == "spirv" else rt.target): entry}
+    if todo:
+        _roundtrip(rt, todo, s, out_dir, pool, cache)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "frame.json").write_text(json.dumps(s, indent=1) + "\n")
+    return out_dir
+
+
+def _roundtrip(rt: Runtime, todo, s, out_dir: Path, pool, cache) -> None:
+    from toonflect.cache import key_of
+    from toonflect import native
+    reqs, keys = [], []
+    for key, mod, entry in todo:
+        text = Path(entry["path"]).read_text()
+        req = {"op": rt.roundtrip, "source": text, "stage": _native_stage(mod["stage"])}
+        if rt.roundtrip == "hlsl_to_spirv":
+            req.update(entry=entry["entry"], invert_y=True)
+        ck = key_of({"req": req, "tools": native.versions()})
+        keys.append(ck)
+        reqs.append(req)
+    results = [cache.get(k) if cache else None for k in keys]
+    missing = [i for i, r in enumerate(results) if r is None]
+    if missing:
+        own = pool is None
+        pool = pool or native.NativePool()
+        try:
+            resps = pool.run([reqs[i] for i in missing])
+        finally:
+            if own:
+                pool.close()
+        for i, resp in zip(missing, resps):
+            if not resp.get("ok"):
+                raise RuntimeError(f"{rt.name}: {rt.roundtrip} failed for {todo[i][0]}: {resp.get('log') or resp.get('error')}")
+            results[i] = {"spirv": resp["spirv"], "rewrites": resp.get("rewrites", [])}
+            if cache:
+                cache.put(keys[i], results[i])
+    mod_dir = out_dir / "modules"
+    mod_dir.mkdir(parents=True, exist_ok=True)
+    for (key, mod, entry), res in zip(todo, results):
+        data = base64.b64decode(res["spirv"])
+        p = mod_dir / (hashlib.sha256(key.encode()).hexdigest()[:16] + ".spv")
+        p.write_bytes(data)
+        s["shader_modules"][key] = {"stage": mod["stage"], "spirv": {"path": str(p.resolve()), "entry": "main" if rt.roundtrip == "wgsl_to_spirv" else entry["entry"]}}

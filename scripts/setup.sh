@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# setup.sh: install everything toonflect needs on a fresh Debian 12 machine, idempotently.
+#   1. Debian packages (pinned versions): glslang, SPIRV-Tools, lavapipe, EGL/GLES, validation layers
+#   2. toolchain/native (Rust: glslang + SPIRV-Tools + the pinned naga crate), cargo --locked
+#   3. .venv with the toonflect package (editable) and its pinned Python dependencies
+#   4. harness/dawn node modules (npm ci, pinned by package-lock.json)
+# Each step is skipped when its result is already up to date, so a second run takes about a second.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+say() { printf '[setup] %s\n' "$*"; }
+
+# --- 1. Debian packages ---------------------------------------------------------------
+APT_PACKAGES=(
+  glslang-tools=12.0.0-2 glslang-dev=12.0.0-2 libshaderc-dev spirv-tools=2023.1-2 spirv-cross
+  mesa-vulkan-drivers libvulkan1 libvulkan-dev vulkan-tools vulkan-validationlayers
+  libegl1 libegl-mesa0 libgles2 libgl1-mesa-dri libegl-dev libgles-dev
+)
+missing=()
+for spec in "${APT_PACKAGES[@]}"; do
+  name=${spec%%=*}
+  want=${spec#*=}; [ "$want" = "$spec" ] && want=""
+  have=$(dpkg-query -W -f='${Status} ${Version}' "$name" 2>/dev/null || true)
+  case "$have" in
+    "install ok installed "*) [ -z "$want" ] || [ "${have##* }" = "$want" ] || missing+=("$spec") ;;
+    *) missing+=("$spec") ;;
+  esac
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  say "installing Debian packages: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# --- 2. the native compiler server --------------------------------------------------------
+NATIVE=toolchain/native/target/release/toonflect-native
+if ! command -v cargo >/dev/null; then
+  [ -x "$HOME/.cargo/bin/cargo" ] && export PATH="$HOME/.cargo/bin:$PATH"
+fi
+if [ ! -x "$NATIVE" ] || [ -n "$(find toolchain/native/src toolchain/native/Cargo.toml toolchain/native/Cargo.lock toolchain/native/build.rs -newer "$NATIVE" 2>/dev/null | head -1)" ]; then
+  command -v cargo >/dev/null || { echo "setup: cargo not found; install Rust (https://rustup.rs) and rerun" >&2; exit 2; }
+  say "building toolchain/native (cargo build --release --locked)"
+  (cd toolchain/native && cargo build --release --locked --quiet)
+  touch "$NATIVE"
+fi
+
+# --- 3. Python virtual environment ---------------------------------------------------------
+STAMP=.venv/.toonflect-installed
+if [ ! -x .venv/bin/python ]; then
+  say "creating .venv"
+  python3 -m venv .venv
+fi
+if [ ! -f "$STAMP" ] || [ pyproject.toml -nt "$STAMP" ]; then
+  say "installing the toonflect package into .venv"
+  .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+  touch "$STAMP"
+fi
+
+# --- 4. Dawn (npm webgpu) for the dawn-wgsl runtime ----------------------------------------
+if [ -f harness/dawn/package-lock.json ]; then
+  if [ ! -d harness/dawn/node_modules/webgpu ] || [ harness/dawn/package-lock.json -nt harness/dawn/node_modules/.package-lock.json ]; then
+    if command -v npm >/dev/null; then
+      say "installing harness/dawn node modules (npm ci)"
+      npm ci --prefix harness/dawn --silent --no-audit --no-fund >/dev/null
+    else
+      say "npm not found: the dawn-wgsl runtime will be unavailable"
+    fi
+  fi
+fi

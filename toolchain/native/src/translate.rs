@@ -1,0 +1,607 @@
+//! naga: SPIR-V in, WGSL / HLSL / GLSL ES out (each validated), and WGSL -> SPIR-V.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use naga::back::{glsl, hlsl, spv as spv_out, wgsl};
+use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
+use naga::{AddressSpace, ImageClass, Module, ResourceBinding, StorageAccess, TypeInner};
+use regex::Regex;
+use serde_json::{json, Value};
+
+use crate::ffi::{self, Stage};
+use crate::hlsl_fix;
+use crate::panics::guard;
+use crate::spirv_info::{self, SpirvInfo};
+
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut src = e.source();
+    while let Some(c) = src {
+        let t = c.to_string();
+        if !s.contains(&t) {
+            s.push_str(": ");
+            s.push_str(&t);
+        }
+        src = c.source();
+    }
+    s
+}
+
+pub struct Parsed {
+    pub module: Module,
+    pub info: ModuleInfo,
+    pub ep_index: usize,
+    pub spv: SpirvInfo,
+}
+
+pub fn validate_module(module: &Module, caps: Capabilities) -> Result<ModuleInfo, String> {
+    Validator::new(ValidationFlags::all(), caps)
+        .validate(module)
+        .map_err(|e| format!("naga validation: {}", error_chain(e.as_inner())))
+}
+
+fn find_entry(module: &Module, stage: Option<Stage>) -> Result<usize, String> {
+    let idx = match stage {
+        Some(st) => module.entry_points.iter().position(|ep| ep.stage == st.naga()),
+        None => {
+            if module.entry_points.is_empty() {
+                None
+            } else {
+                Some(0)
+            }
+        }
+    };
+    idx.ok_or_else(|| {
+        format!(
+            "no {} entry point in the module (has: {})",
+            stage.map(|s| s.as_str()).unwrap_or("any"),
+            module.entry_points.iter().map(|e| format!("{} {:?}", e.name, e.stage)).collect::<Vec<_>>().join(", ")
+        )
+    })
+}
+
+pub fn parse_spirv(words: &[u32], stage: Option<Stage>) -> Result<Parsed, String> {
+    let bytes = spirv_info::bytes_from_words(words);
+    let options = naga::front::spv::Options {
+        adjust_coordinate_space: true,
+        strict_capabilities: false,
+        block_ctx_dump_prefix: None,
+    };
+    let module = naga::front::spv::parse_u8_slice(&bytes, &options)
+        .map_err(|e| format!("naga spv-in: {}", error_chain(&e)))?;
+    let info = validate_module(&module, Capabilities::all())?;
+    let ep_index = find_entry(&module, stage)?;
+    Ok(Parsed { module, info, ep_index, spv: spirv_info::scan(words) })
+}
+
+/// One target's result object.
+fn target_result(
+    ok: bool,
+    unsupported: Option<String>,
+    text: String,
+    log: String,
+    validated_by: &[&str],
+    bindings: Value,
+) -> Value {
+    json!({
+        "ok": ok,
+        "unsupported": unsupported,
+        "text": text,
+        "log": log,
+        "validated_by": validated_by,
+        "bindings": bindings,
+    })
+}
+
+fn failure(log: String) -> Value {
+    target_result(false, None, String::new(), log, &[], Value::Null)
+}
+
+fn kind_of(module: &Module, var: &naga::GlobalVariable) -> &'static str {
+    crate::reflect::resource_kind(module, var.space, var.ty)
+}
+
+fn sorted_resources(module: &Module) -> Vec<(ResourceBinding, naga::Handle<naga::GlobalVariable>)> {
+    let mut v: Vec<_> = module
+        .global_variables
+        .iter()
+        .filter_map(|(h, var)| var.binding.map(|b| (b, h)))
+        .collect();
+    v.sort_by_key(|(b, _)| (b.group, b.binding));
+    v
+}
+
+// ---------------------------------------------------------------------------------------
+// WGSL
+
+fn wgsl_bindings(module: &Module) -> Value {
+    let list: Vec<Value> = sorted_resources(module)
+        .into_iter()
+        .map(|(b, h)| {
+            let var = &module.global_variables[h];
+            json!({"group": b.group, "binding": b.binding, "name": var.name, "kind": kind_of(module, var)})
+        })
+        .collect();
+    json!({ "resources": list })
+}
+
+pub fn to_wgsl(p: &Parsed) -> Value {
+    let text = match wgsl::write_string(&p.module, &p.info, wgsl::WriterFlags::empty()) {
+        Ok(t) => t,
+        Err(e) => return failure(format!("naga wgsl-out: {}", error_chain(&e))),
+    };
+    let mut log = String::new();
+    let ok = match naga::front::wgsl::parse_str(&text) {
+        Err(e) => {
+            log.push_str(&format!("WGSL re-parse failed:\n{}", e.emit_to_string(&text)));
+            false
+        }
+        Ok(m) => match Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&m) {
+            Ok(_) => true,
+            Err(e) => {
+                // Retry with every naga capability: the text is valid naga WGSL but needs
+                // features beyond WebGPU's defaults (push constants, ...).
+                match Validator::new(ValidationFlags::all(), Capabilities::all()).validate(&m) {
+                    Ok(_) => {
+                        log.push_str(&format!(
+                            "warning: WGSL needs capabilities beyond WebGPU's defaults: {}\n",
+                            e.emit_to_string(&text).trim_end()
+                        ));
+                        true
+                    }
+                    Err(e2) => {
+                        log.push_str(&format!("WGSL validation failed:\n{}", e2.emit_to_string(&text)));
+                        false
+                    }
+                }
+            }
+        },
+    };
+    target_result(ok, None, text, log, if ok { &["naga"] } else { &[] }, wgsl_bindings(&p.module))
+}
+
+// ---------------------------------------------------------------------------------------
+// HLSL
+
+fn bind_target(space: u8, register: u32) -> hlsl::BindTarget {
+    hlsl::BindTarget {
+        space,
+        register,
+        binding_array_size: None,
+        dynamic_storage_buffer_offsets_index: None,
+        restrict_indexing: false,
+    }
+}
+
+fn hlsl_register_class(module: &Module, var: &naga::GlobalVariable) -> &'static str {
+    match var.space {
+        AddressSpace::Uniform => "b",
+        AddressSpace::Storage { access } => {
+            if access.contains(StorageAccess::STORE) {
+                "u"
+            } else {
+                "t"
+            }
+        }
+        _ => match kind_of(module, var) {
+            "storage_texture" => "u",
+            "sampler" => "s",
+            _ => "t",
+        },
+    }
+}
+
+/// (set, binding) -> glslang format name of every storage texture in the module.
+pub fn storage_formats(module: &Module) -> BTreeMap<(u32, u32), String> {
+    let mut m = BTreeMap::new();
+    for (_, var) in module.global_variables.iter() {
+        let Some(rb) = var.binding else { continue };
+        let inner = match module.types[var.ty].inner {
+            TypeInner::BindingArray { base, .. } => &module.types[base].inner,
+            ref o => o,
+        };
+        if let TypeInner::Image { class: ImageClass::Storage { format, .. }, .. } = *inner {
+            if let Some(f) = hlsl_fix::glslang_format(format) {
+                m.insert((rb.group, rb.binding), f.to_string());
+            }
+        }
+    }
+    m
+}
+
+pub fn hlsl_options(module: &Module) -> Result<hlsl::Options, String> {
+    let mut options = hlsl::Options {
+        shader_model: hlsl::ShaderModel::V6_0,
+        fake_missing_bindings: false,
+        immediates_target: Some(bind_target(hlsl_fix::IMMEDIATES_SPACE, hlsl_fix::IMMEDIATES_REGISTER)),
+        sampler_heap_target: hlsl::SamplerHeapBindTargets {
+            standard_samplers: bind_target(hlsl_fix::SAMPLER_HEAP_SPACE, hlsl_fix::SAMPLER_HEAP_REGISTER),
+            comparison_samplers: bind_target(
+                hlsl_fix::COMPARISON_SAMPLER_HEAP_SPACE,
+                hlsl_fix::COMPARISON_SAMPLER_HEAP_REGISTER,
+            ),
+        },
+        ..Default::default()
+    };
+    for (rb, h) in sorted_resources(module) {
+        if rb.group >= 128 {
+            return Err(format!("descriptor set {} does not fit an HLSL space below 128", rb.group));
+        }
+        let mut t = bind_target(rb.group as u8, rb.binding);
+        if let TypeInner::BindingArray { size: naga::ArraySize::Constant(n), .. } = module.types[module.global_variables[h].ty].inner {
+            t.binding_array_size = Some(n.get());
+        }
+        options.binding_map.insert(rb, t);
+        if kind_of(module, &module.global_variables[h]) == "sampler" {
+            options.sampler_buffer_binding_map.insert(
+                hlsl::SamplerIndexBufferKey { group: rb.group },
+                bind_target(hlsl_fix::SAMPLER_INDEX_ARRAY_SPACE, rb.group),
+            );
+        }
+    }
+    Ok(options)
+}
+
+fn hlsl_bindings(module: &Module, text: &str, entry: &str) -> Value {
+    let index_re = Regex::new(r"(?m)^StructuredBuffer<uint>\s+(\w+)\s*:\s*register\(t(\d+),\s*space(\d+)\);").unwrap();
+    let mut index_arrays: BTreeMap<u32, String> = BTreeMap::new(); // group -> name
+    for c in index_re.captures_iter(text) {
+        if c[3].parse::<u8>().ok() == Some(hlsl_fix::SAMPLER_INDEX_ARRAY_SPACE) {
+            index_arrays.insert(c[2].parse().unwrap_or(0), c[1].to_string());
+        }
+    }
+    let mut resources = Vec::new();
+    let mut samplers = Vec::new();
+    let mut slots: BTreeMap<u32, u32> = BTreeMap::new(); // group -> max binding + 1
+    for (rb, h) in sorted_resources(module) {
+        let var = &module.global_variables[h];
+        let kind = kind_of(module, var);
+        if kind == "sampler" {
+            let comparison = matches!(module.types[var.ty].inner, TypeInner::Sampler { comparison: true });
+            let e = slots.entry(rb.group).or_insert(0);
+            *e = (*e).max(rb.binding + 1);
+            samplers.push(json!({
+                "set": rb.group, "binding": rb.binding, "name": var.name,
+                "comparison": comparison,
+                "heap": if comparison { "nagaComparisonSamplerHeap" } else { "nagaSamplerHeap" },
+                "index_array": index_arrays.get(&rb.group),
+                "index": rb.binding,
+            }));
+        } else {
+            resources.push(json!({
+                "set": rb.group, "binding": rb.binding, "name": var.name, "kind": kind,
+                "register": format!("{}{}", hlsl_register_class(module, var), rb.binding),
+                "space": rb.group,
+            }));
+        }
+    }
+    let has_heaps = text.contains("nagaSamplerHeap[");
+    let heap = |name: &str, reg: u32, space: u8| {
+        json!({"name": name, "register": format!("s{reg}"), "space": space, "size": hlsl_fix::SAMPLER_HEAP_SIZE})
+    };
+    let arrays: Vec<Value> = index_arrays
+        .iter()
+        .map(|(g, n)| {
+            json!({"group": g, "name": n, "register": format!("t{g}"), "space": hlsl_fix::SAMPLER_INDEX_ARRAY_SPACE,
+                   "min_length": slots.get(g).copied().unwrap_or(0)})
+        })
+        .collect();
+    let mut push = Value::Null;
+    for (_, var) in module.global_variables.iter() {
+        if var.space == AddressSpace::Immediate {
+            let mut layouter = naga::proc::Layouter::default();
+            let size = layouter.update(module.to_ctx()).ok().map(|_| layouter[var.ty].size);
+            push = json!({
+                "name": var.name,
+                "register": format!("b{}", hlsl_fix::IMMEDIATES_REGISTER),
+                "space": hlsl_fix::IMMEDIATES_SPACE,
+                "size": size,
+                "num_32bit_values": size.map(|s| s.div_ceil(4)),
+            });
+        }
+    }
+    json!({
+        "entry_point": entry,
+        "shader_model": "6_0",
+        "resources": resources,
+        "sampler_heap": if has_heaps { heap("nagaSamplerHeap", hlsl_fix::SAMPLER_HEAP_REGISTER, hlsl_fix::SAMPLER_HEAP_SPACE) } else { Value::Null },
+        "comparison_sampler_heap": if has_heaps { heap("nagaComparisonSamplerHeap", hlsl_fix::COMPARISON_SAMPLER_HEAP_REGISTER, hlsl_fix::COMPARISON_SAMPLER_HEAP_SPACE) } else { Value::Null },
+        "sampler_index_arrays": arrays,
+        "samplers": samplers,
+        "push_constants": push,
+    })
+}
+
+pub struct HlslCompiled {
+    pub rewritten: String,
+    pub ok: bool,
+    pub words: Vec<u32>,
+    pub log: String,
+    pub rewrites: Vec<String>,
+}
+
+/// The glslang round trip of naga HLSL (validation, and `hlsl_to_spirv`).
+pub fn hlsl_compile(
+    text: &str,
+    stage: Stage,
+    entry: &str,
+    invert_y: bool,
+    formats: &BTreeMap<(u32, u32), String>,
+    name: &str,
+) -> HlslCompiled {
+    let rw = match hlsl_fix::rewrite(text, entry, formats) {
+        Ok(r) => r,
+        Err(e) => {
+            return HlslCompiled { rewritten: String::new(), ok: false, words: vec![], log: format!("ERROR: {e}\n"), rewrites: vec![] }
+        }
+    };
+    let mut flags = ffi::HLSL | ffi::SPIRV;
+    if invert_y {
+        flags |= ffi::INVERT_Y;
+    }
+    if rw.no_storage_format {
+        flags |= ffi::NO_STORAGE_FORMAT;
+    }
+    let c = ffi::compile(stage, &rw.text, name, entry, flags);
+    let mut log = c.log;
+    let mut ok = c.ok;
+    if ok {
+        let (vok, vlog) = ffi::spirv_validate(&c.words, 0);
+        if !vok {
+            ok = false;
+            log.push_str("spirv-val (vulkan1.1) of glslang's SPIR-V failed:\n");
+            log.push_str(&vlog);
+        }
+    }
+    HlslCompiled { rewritten: rw.text, ok, words: c.words, log, rewrites: rw.rewrites }
+}
+
+pub fn to_hlsl(p: &Parsed, stage: Stage) -> Value {
+    let options = match hlsl_options(&p.module) {
+        Ok(o) => o,
+        Err(e) => return target_result(false, Some(e.clone()), String::new(), e, &[], Value::Null),
+    };
+    let ep = &p.module.entry_points[p.ep_index];
+    let pipeline_options = hlsl::PipelineOptions { entry_point: Some((ep.stage, ep.name.clone())) };
+    let mut text = String::new();
+    let refl = {
+        let mut w = hlsl::Writer::new(&mut text, &options, &pipeline_options);
+        match w.write(&p.module, &p.info, None) {
+            Ok(r) => r,
+            Err(e) => return failure(format!("naga hlsl-out: {}", error_chain(&e))),
+        }
+    };
+    let entry = match refl.entry_point_names.first() {
+        Some(Ok(n)) => n.clone(),
+        Some(Err(e)) => return failure(format!("naga hlsl-out: {e}")),
+        None => return failure("naga hlsl-out wrote no entry point".into()),
+    };
+    let formats = storage_formats(&p.module);
+    let c = hlsl_compile(&text, stage, &entry, true, &formats, "naga.hlsl");
+    let mut bindings = hlsl_bindings(&p.module, &text, &entry);
+    let storage: Vec<Value> = formats
+        .iter()
+        .map(|((s, b), f)| json!({"set": s, "binding": b, "format": f}))
+        .collect();
+    bindings["storage_texture_formats"] = json!(storage);
+    let mut out = target_result(c.ok, None, text, c.log, if c.ok { &["glslang-hlsl"] } else { &[] }, bindings);
+    out["entry_point"] = json!(entry);
+    out["glslang_rewrites"] = json!(c.rewrites);
+    out
+}
+
+// ---------------------------------------------------------------------------------------
+// GLSL ES
+
+fn glsl_unsupported(e: &glsl::Error) -> bool {
+    matches!(
+        e,
+        glsl::Error::MissingFeatures(_)
+            | glsl::Error::VersionNotSupported
+            | glsl::Error::ImageMultipleSamplers
+            | glsl::Error::UnsupportedExternal(_)
+            | glsl::Error::UnsupportedScalar(_)
+            | glsl::Error::MultipleImmediateData
+            | glsl::Error::FirstSamplingNotSupported
+    )
+}
+
+fn glsl_uniform_type(t: &glsl::GlslUniformType) -> String {
+    let scalar = |s: &glsl::GlslScalar| match s.kind {
+        glsl::GlslScalarKind::Float => format!("f{}", s.width as u32 * 8),
+        glsl::GlslScalarKind::Sint => format!("i{}", s.width as u32 * 8),
+        glsl::GlslScalarKind::Uint => format!("u{}", s.width as u32 * 8),
+    };
+    match t {
+        glsl::GlslUniformType::Scalar(s) => scalar(s),
+        glsl::GlslUniformType::Vector { size, scalar: s } => format!("vec{}<{}>", *size as u32, scalar(s)),
+        glsl::GlslUniformType::Matrix { columns, rows, scalar: s } => {
+            format!("mat{}x{}<{}>", *columns as u32, *rows as u32, scalar(s))
+        }
+    }
+}
+
+fn rb_pair(module: &Module, h: naga::Handle<naga::GlobalVariable>) -> Value {
+    match module.global_variables[h].binding {
+        Some(b) => json!([b.group, b.binding]),
+        None => Value::Null,
+    }
+}
+
+pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
+    let ep = &p.module.entry_points[p.ep_index];
+    let options = glsl::Options {
+        version: glsl::Version::Embedded { version, is_webgl: false },
+        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
+        binding_map: Default::default(),
+        zero_initialize_workgroup_memory: true,
+    };
+    let pipeline_options = glsl::PipelineOptions {
+        shader_stage: ep.stage,
+        entry_point: ep.name.clone(),
+        multiview: None,
+    };
+    let mut text = String::new();
+    let result = glsl::Writer::new(
+        &mut text,
+        &p.module,
+        &p.info,
+        &options,
+        &pipeline_options,
+        naga::proc::BoundsCheckPolicies::default(),
+    )
+    .and_then(|mut w| w.write());
+    let refl = match result {
+        Ok(r) => r,
+        Err(e) => {
+            let msg = format!("naga glsl-out (ES {version}): {}", error_chain(&e));
+            if glsl_unsupported(&e) {
+                let reason = match (&e, stage) {
+                    (glsl::Error::MissingFeatures(_), Stage::Comp) if version < 310 => {
+                        format!("GLSL ES {version} has no compute shaders ({msg})")
+                    }
+                    _ => msg.clone(),
+                };
+                return target_result(false, Some(reason), String::new(), msg, &[], Value::Null);
+            }
+            return failure(msg);
+        }
+    };
+    let m = &p.module;
+    let mut uniform_blocks = Vec::new();
+    let mut storage_blocks = Vec::new();
+    let mut uniforms: Vec<_> = refl.uniforms.iter().collect();
+    uniforms.sort_by_key(|(h, n)| (m.global_variables[**h].binding.map(|b| (b.group, b.binding)), (*n).clone()));
+    for (h, name) in uniforms {
+        let var = &m.global_variables[*h];
+        let Some(b) = var.binding else { continue };
+        let entry = json!({"name": name, "set": b.group, "binding": b.binding, "variable": var.name});
+        match var.space {
+            AddressSpace::Uniform => uniform_blocks.push(entry),
+            AddressSpace::Storage { .. } => storage_blocks.push(entry),
+            _ => {}
+        }
+    }
+    let mut samplers = Vec::new();
+    let mut images = Vec::new();
+    let mut mapping: Vec<_> = refl.texture_mapping.iter().collect();
+    mapping.sort_by(|a, b| a.0.cmp(b.0));
+    for (name, tm) in mapping {
+        let tex = &m.global_variables[tm.texture];
+        let is_storage = matches!(m.types[tex.ty].inner, TypeInner::Image { class: ImageClass::Storage { .. }, .. });
+        if is_storage {
+            images.push(json!({"name": name, "image": rb_pair(m, tm.texture), "variable": tex.name}));
+        } else {
+            samplers.push(json!({
+                "name": name,
+                "texture": rb_pair(m, tm.texture),
+                "sampler": tm.sampler.map(|s| rb_pair(m, s)).unwrap_or(Value::Null),
+                "texture_variable": tex.name,
+                "sampler_variable": tm.sampler.map(|s| json!(m.global_variables[s].name)).unwrap_or(Value::Null),
+            }));
+        }
+    }
+    let push_constant = refl
+        .immediates_items
+        .first()
+        .map(|_| {
+            // naga emulates push constants with a plain uniform; every item is
+            // `<uniform name>.<member path>`, so the name before the first '.' is the uniform.
+            let names: BTreeSet<String> = refl
+                .immediates_items
+                .iter()
+                .map(|i| i.access_path.split(['.', '[']).next().unwrap_or("").to_string())
+                .collect();
+            json!(names.into_iter().next())
+        })
+        .unwrap_or(Value::Null);
+    let push_items: Vec<Value> = refl
+        .immediates_items
+        .iter()
+        .map(|i| json!({"name": i.access_path, "offset": i.offset, "size": i.size_bytes, "type": glsl_uniform_type(&i.ty)}))
+        .collect();
+    // naga names every user varying `_<from>2<to>_location<N>` (`_p2vs_`: vertex attributes,
+    // `_vs2fs_`: vertex -> fragment, `_fs2p_`: fragment outputs); ES 300 declares the varyings
+    // without locations, so GL links them by these names.
+    let io_re = Regex::new(
+        r"^(?:layout\(location = (\d+)[^)]*\) )?(?:(?:smooth|flat|noperspective|centroid|sample) )*(in|out) (?:(?:highp|mediump|lowp) )?\w+ (_\w+?_location(\d+))(?:\[\d+\])?;$",
+    )
+    .unwrap();
+    let mut ins: Vec<(u32, Value)> = Vec::new();
+    let mut outs: Vec<(u32, Value)> = Vec::new();
+    for line in text.lines() {
+        if let Some(c) = io_re.captures(line) {
+            let loc: u32 = c[4].parse().unwrap_or(0);
+            let explicit = c.get(1).is_some();
+            let e = json!({"name": &c[3], "location": loc, "explicit_location": explicit});
+            if &c[2] == "in" { ins.push((loc, e)) } else { outs.push((loc, e)) }
+        }
+    }
+    ins.sort_by_key(|(l, _)| *l);
+    outs.sort_by_key(|(l, _)| *l);
+    let ins: Vec<Value> = ins.into_iter().map(|(_, v)| v).collect();
+    let outs: Vec<Value> = outs.into_iter().map(|(_, v)| v).collect();
+    let (attributes, varyings) = match stage {
+        Stage::Vert => (json!(ins), json!({"inputs": [], "outputs": outs})),
+        _ => (json!([]), json!({"inputs": ins, "outputs": outs})),
+    };
+    let bindings = json!({
+        "uniform_blocks": uniform_blocks,
+        "storage_blocks": storage_blocks,
+        "samplers": samplers,
+        "images": images,
+        "push_constant": push_constant,
+        "push_constant_items": push_items,
+        "attributes": attributes,
+        "varyings": varyings,
+    });
+    let c = ffi::compile(stage, &text, &format!("naga.{version}es.{}", stage.as_str()), "", 0);
+    target_result(c.ok, None, text, c.log, if c.ok { &["glslang-es"] } else { &[] }, bindings)
+}
+
+// ---------------------------------------------------------------------------------------
+// Dispatch per target with panic isolation.
+
+pub const TARGETS: [&str; 4] = ["wgsl", "hlsl", "glsl300es", "glsl310es"];
+
+pub fn translate_target(p: &Parsed, stage: Stage, target: &str) -> Value {
+    match guard(|| match target {
+        "wgsl" => to_wgsl(p),
+        "hlsl" => to_hlsl(p, stage),
+        "glsl300es" => to_glsl_es(p, stage, 300),
+        "glsl310es" => to_glsl_es(p, stage, 310),
+        other => failure(format!("unknown target {other:?} (known: {})", TARGETS.join(", "))),
+    }) {
+        Ok(v) => v,
+        Err(panic) => failure(format!("naga panicked: {panic}")),
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// WGSL -> SPIR-V
+
+pub fn wgsl_to_spirv(source: &str, stage: Option<Stage>) -> Result<(Vec<u32>, String), String> {
+    let module = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    let info = Validator::new(ValidationFlags::all(), Capabilities::all())
+        .validate(&module)
+        .map_err(|e| e.emit_to_string(source))?;
+    let ep_index = find_entry(&module, stage)?;
+    let ep = &module.entry_points[ep_index];
+    let options = spv_out::Options {
+        lang_version: (1, 3),
+        flags: spv_out::WriterFlags::ADJUST_COORDINATE_SPACE
+            | spv_out::WriterFlags::LABEL_VARYINGS
+            | spv_out::WriterFlags::CLAMP_FRAG_DEPTH,
+        fake_missing_bindings: true,
+        ..Default::default()
+    };
+    let pipeline = spv_out::PipelineOptions { shader_stage: ep.stage, entry_point: ep.name.clone() };
+    let words = spv_out::write_vec(&module, &info, &options, Some(&pipeline))
+        .map_err(|e| format!("naga spv-out: {}", error_chain(&e)))?;
+    Ok((words, String::new()))
+}
+
+pub fn reflection_of(p: &Parsed) -> Result<Value, String> {
+    crate::reflect::reflect(&p.module, &p.info, p.ep_index, &p.spv)
+}
+

@@ -1,0 +1,120 @@
+"""The `toonflect` command. Exit codes: 0 success; 1 a shader failed to compile or validate
+(or a render/verify comparison failed); 2 usage or environment error."""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import click
+
+from .errors import ToonflectError, UsageError
+from .paths import TARGETS
+
+
+def _targets(spec):
+    from . import targets as tg
+    return tg.parse_targets(spec, tg.load_all())
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="toonflect")
+def cli():
+    """toonflect: toon-shading shader pack and cross-compiling toolchain."""
+
+
+@cli.command()
+@click.option("--targets", "targets_spec", metavar="LIST", help="Comma-separated targets (default: all).")
+@click.option("--features", multiple=True, metavar="AXIS=VALUE[,...]", help="Build only variants with these feature values.")
+@click.option("--scene", "scenes", multiple=True, metavar="NAME|PATH", help="Build only the variants these scenes use.")
+@click.option("--check", is_flag=True, help="Rebuild in a temporary place; fail naming stale committed outputs.")
+@click.option("--out", type=click.Path(path_type=Path), default=None, help="Pack folder (default: targets/).")
+@click.option("--shaders", "shaders_dir", type=click.Path(path_type=Path), default=None, help="Technique folders (default: shaders/).")
+@click.option("--include", "include_dir", type=click.Path(path_type=Path), default=None, help="Include folder (default: include/).")
+@click.option("-j", "--jobs", type=click.IntRange(1, 256), default=None, help="Compiler processes (default: all cores).")
+@click.option("--json", "as_json", is_flag=True, help="Print the build report as JSON.")
+def build(targets_spec, features, scenes, check, out, shaders_dir, include_dir, jobs, as_json):
+    """Compile every technique in shaders/ to every target, into the pack under targets/."""
+    from . import build as b, recipe
+    from .paths import INCLUDE, SHADERS
+    names = _targets(targets_spec)
+    out = out or TARGETS
+    shaders_dir, include_dir = shaders_dir or SHADERS, include_dir or INCLUDE
+    if check:
+        if features or scenes:
+            raise UsageError("--check compares the whole committed pack; it takes no --features or --scene")
+        report, stale = b.check(out, names, jobs, shaders_dir, include_dir)
+        if stale:
+            click.echo(f"stale pack: {len(stale)} file(s) differ from what the sources build; run `toonflect build`:", err=True)
+            for s in stale:
+                click.echo(f"  {s}", err=True)
+            sys.exit(1)
+        click.echo(f"pack is up to date ({report.summary()})")
+        return
+    selection = recipe.parse_feature_selection(list(features), recipe.load_all(shaders_dir)) if features else None
+    variant_filter = None
+    if scenes:
+        from toonflect_harness.planner import variants_for_scenes
+        from toonflect_harness.scene import SceneError
+        try:
+            variant_filter = variants_for_scenes(list(scenes))
+        except SceneError as e:
+            raise UsageError(str(e)) from None
+    report = b.build(out, names, selection, jobs, variant_filter, shaders_dir, include_dir)
+    for w in report.warnings:
+        click.echo(w, err=True)
+    click.echo(json.dumps(report.as_dict()) if as_json else report.summary())
+
+
+@cli.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option("--out", type=click.Path(path_type=Path), required=True, help="Output folder.")
+@click.option("-I", "include_dirs", multiple=True, type=click.Path(path_type=Path), help="Include directory (repeatable).")
+@click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Preprocessor define (repeatable).")
+@click.option("--targets", "targets_spec", metavar="LIST", help="Comma-separated targets (default: all).")
+@click.option("-j", "--jobs", type=click.IntRange(1, 256), default=None)
+@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
+def compile(files, out, include_dirs, defines, targets_spec, jobs, as_json):
+    """Cross-compile standalone stage files (*.vert, *.frag, *.comp) to every target."""
+    from . import build as b
+    from .preprocess import parse_define
+    defs = dict(parse_define(d) for d in defines)
+    report = b.compile_files(list(files), out, _targets(targets_spec), list(include_dirs), defs, jobs)
+    for w in report.warnings:
+        click.echo(w, err=True)
+    click.echo(json.dumps(report.as_dict()) if as_json else report.summary())
+
+
+try:
+    from toonflect_harness.cli import register as _register_harness
+except ModuleNotFoundError as e:      # toolchain installed without the harness
+    if not (e.name or "").startswith("toonflect_harness"):
+        raise
+else:
+    _register_harness(cli)
+
+
+def main(argv=None):
+    try:
+        cli.main(args=argv, prog_name="toonflect", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("aborted", err=True)
+        sys.exit(130)
+    except click.ClickException as e:
+        e.show()
+        sys.exit(2 if isinstance(e, click.UsageError) else e.exit_code)
+    except ToonflectError as e:
+        click.echo(str(e), err=True)
+        sys.exit(e.exit_code)
+    except KeyboardInterrupt:
+        click.echo("interrupted", err=True)
+        sys.exit(130)
+    except SystemExit:
+        raise
+    except Exception as e:  # a bug: one line, the traceback only on request
+        if os.environ.get("TOONFLECT_DEBUG"):
+            raise
+        click.echo(f"toonflect: internal error: {type(e).__name__}: {e} (TOONFLECT_DEBUG=1 shows the traceback)", err=True)
+        sys.exit(1)
+    sys.exit(0)

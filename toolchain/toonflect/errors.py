@@ -1,0 +1,44 @@
+"""Errors that reach users: one clear line each, never a traceback.
+
+`UsageError` (exit 2) is bad input to a command, a malformed recipe or scene, or a missing
+tool; `CompileError` (exit 1) is a shader that does not compile or validate. Both carry
+diagnostics already formatted as `path:line[:col]: error: message`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    path: str
+    line: int | None
+    col: int | None
+    message: str
+    severity: str = "error"
+
+    def __str__(self) -> str:
+        where = self.path
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.col is not None:
+                where += f":{self.col}"
+        return f"{where}: {self.severity}: {self.message}"
+
+
+class ToonflectError(Exception):
+    exit_code = 2
+
+    def __init__(self, message: str | None = None, diagnostics: list[Diagnostic] | None = None):
+        self.diagnostics = list(diagnostics or [])
+        super().__init__(message or "\n".join(str(d) for d in self.diagnostics))
+
+
+class UsageError(ToonflectError):
+    """Bad command-line input, malformed recipe/scene/target file, missing tool (exit 2)."""
+    exit_code = 2
+
+
+class CompileError(ToonflectError):
+    """A shader failed to compile or validate (exit 1)."""
+    exit_code = 1

@@ -1,0 +1,163 @@
+"""The reflection manifest: one JSON document describing every output of a build.
+
+Shape (schema: docs/schemas/manifest.schema.json; version in "manifest_version"):
+  tools      exact versions of glslang, SPIRV-Tools, naga and toonflect-native
+  targets    each target's summary, validators and conventions
+  techniques technique -> features, programs, variants -> stage file -> stage entry
+  (or, from `toonflect compile`: shaders -> file name -> stage entry)
+A stage entry has the entry point, the vertex inputs / stage interface with locations, every
+resource with its canonical set/binding, its std140/std430 members (offset, size, type) and
+what it becomes in each target, the content hash of the flattened source, and per target the
+output file, its SHA-256 and its validators (or why the target cannot express the stage).
+A team binds resources from this file alone: docs/manifest.md walks through it.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+
+from .compiler import StageResult
+from .paths import display
+
+MANIFEST_VERSION = 1
+
+
+def dumps(doc: dict) -> bytes:
+    """The manifest as committed: indented JSON. Python's indenting encoder is slow for a
+    document this size, so the text is cached by the compact (C-encoded) form's hash."""
+    from .cache import Cache
+    from .paths import cache_dir
+    compact = json.dumps(doc, separators=(",", ":"), ensure_ascii=False)
+    key = "manifest-" + hashlib.sha256(compact.encode()).hexdigest()
+    cache = Cache(cache_dir())
+    text = cache.get(key)
+    if text is None:
+        text = json.dumps(doc, indent=2, ensure_ascii=False) + "\n"
+        cache.put(key, text)
+    return text.encode()
+
+
+def document(versions: dict, targets: dict, techniques: dict | None = None, shaders: dict | None = None) -> dict:
+    doc = {
+        "manifest_version": MANIFEST_VERSION,
+        "generator": "toonflect",
+        "tools": dict(sorted(versions.items())),
+        "targets": {name: {"summary": t.summary, "extension": t.extension,
+                           "validated_by": list(t.validated_by), "conventions": t.conventions}
+                    for name, t in targets.items()},
+    }
+    if techniques is not None:
+        doc["techniques"] = techniques
+    if shaders is not None:
+        doc["shaders"] = shaders
+    return doc
+
+
+def technique_entry(tech) -> dict:
+    return {
+        "summary": tech.summary,
+        "reference": tech.reference,
+        "recipe": display(tech.recipe_path),
+        "programs": {n: {k: v for k, v in p.items()} for n, p in tech.programs.items()},
+        "features": {n: {"define": f.define, "stages": list(f.stages), "values": dict(f.values), "doc": f.doc}
+                     for n, f in tech.features.items()},
+        "variants": {},
+    }
+
+
+def output_bytes(res: StageResult, target: str) -> bytes | None:
+    if target == "spirv":
+        return res.spirv
+    out = res.outputs.get(target)
+    if out and out.get("ok"):
+        return out["text"].encode()
+    return None
+
+
+def _sampler_units(samplers: list[dict]) -> list[dict]:
+    """GLSL ES combined samplers get texture units 0, 1, ... in (texture, sampler) order."""
+    ordered = sorted(samplers, key=lambda s: (tuple(s["texture"]), tuple(s.get("sampler") or ()), s["name"]))
+    return [dict(s, unit=i) for i, s in enumerate(ordered)]
+
+
+def _resource_targets(r: dict, res: StageResult, target_names: list[str]) -> dict:
+    sb = (r["set"], r["binding"])
+    out = {}
+    for t in target_names:
+        if t == "spirv":
+            out[t] = {"set": r["set"], "binding": r["binding"]}
+            continue
+        o = res.outputs.get(t)
+        if not o or not o.get("ok"):
+            continue
+        b = o.get("bindings") or {}
+        if t == "wgsl":
+            out[t] = {"group": r["set"], "binding": r["binding"]}
+        elif t == "hlsl":
+            out[t] = hlsl_binding(r, b)
+        else:
+            out[t] = glsl_binding(r, b)
+    return out
+
+
+def hlsl_binding(r: dict, b: dict) -> dict:
+    for e in b.get("resources", []):
+        if (e.get("set"), e.get("binding")) == (r["set"], r["binding"]):
+            return {k: v for k, v in e.items() if k not in ("set", "binding")}
+    return {}
+
+
+def glsl_binding(r: dict, b: dict) -> dict:
+    sb = [r["set"], r["binding"]]
+    if r["kind"] in ("uniform_buffer", "storage_buffer"):
+        key = "uniform_blocks" if r["kind"] == "uniform_buffer" else "storage_blocks"
+        names = [e["name"] for e in b.get(key, []) if [e["set"], e["binding"]] == sb]
+        return {"block": names[0]} if names else {}
+    units = _sampler_units(b.get("samplers", []))
+    if r["kind"] == "texture":
+        return {"sampler_uniforms": [{"name": s["name"], "texture_unit": s["unit"], "sampler": s.get("sampler")}
+                                     for s in units if list(s["texture"]) == sb]}
+    if r["kind"] == "sampler":
+        return {"sampler_uniforms": [{"name": s["name"], "texture_unit": s["unit"], "texture": s["texture"]}
+                                     for s in units if list(s.get("sampler") or []) == sb]}
+    return {}
+
+
+def _target_entry(res: StageResult, t: str, rel: str) -> dict:
+    if t == "spirv":
+        return {"status": "ok", "path": rel, "sha256": hashlib.sha256(res.spirv).hexdigest(),
+                "entry_point": res.reflection["entry_point"], "validated_by": ["spirv-val"]}
+    o = res.outputs[t]
+    if not o.get("ok"):
+        return {"status": "unsupported", "reason": o.get("unsupported")}
+    e = {"status": "ok", "path": rel, "sha256": hashlib.sha256(o["text"].encode()).hexdigest(),
+         "entry_point": o.get("entry_point") or res.reflection["entry_point"],
+         "validated_by": list(o.get("validated_by") or [])}
+    b = o.get("bindings") or {}
+    if t == "hlsl":
+        e["bindings"] = {k: v for k, v in b.items() if k != "resources"}
+    elif t.startswith("glsl"):
+        e["uniform_blocks"] = b.get("uniform_blocks", [])
+        e["storage_blocks"] = b.get("storage_blocks", [])
+        e["samplers"] = _sampler_units(b.get("samplers", []))
+        e["push_constant"] = b.get("push_constant")
+    return e
+
+
+def stage_entry(res: StageResult, target_names: list[str], rels: dict[str, str]) -> dict:
+    refl = res.reflection
+    return {
+        "stage": res.unit.stage,
+        "source": display(res.unit.source),
+        "includes": [display(p) for p in res.flat.files[1:]],
+        "defines": dict(sorted(res.unit.defines.items())),
+        "source_hash": res.source_hash,
+        "entry_point": refl["entry_point"],
+        "workgroup_size": refl.get("workgroup_size"),
+        "inputs": refl.get("inputs", []),
+        "outputs": refl.get("outputs", []),
+        "builtins": refl.get("builtins", {}),
+        "resources": [dict(r, targets=_resource_targets(r, res, target_names)) for r in refl.get("resources", [])],
+        "push_constants": refl.get("push_constants"),
+        "targets": {t: _target_entry(res, t, rels[t]) for t in target_names},
+    }

@@ -1,0 +1,296 @@
+"""Client for `toonflect-native` (toolchain/native/): glslang, SPIRV-Tools and naga in-process.
+
+One `toonflect-native serve` process per worker; each reads one JSON request per line and
+writes one JSON response per line (docs/native-protocol.md). `NativePool.run` spreads a list
+of requests over the workers (one feeding thread per worker, pulling from a shared queue so
+slow requests do not hold up the rest) and returns the responses in request order.
+
+Standard library only.
+"""
+from __future__ import annotations
+
+import base64
+import functools
+import itertools
+import json
+import os
+import select
+import subprocess
+import tempfile
+import threading
+from pathlib import Path
+
+__all__ = ["NativeError", "native_binary", "versions", "NativePool", "encode_spirv", "decode_spirv"]
+
+_ROOT = Path(__file__).resolve().parents[2]
+_DEFAULT_BINARY = _ROOT / "toolchain" / "native" / "target" / "release" / "toonflect-native"
+# A request that takes longer than this is treated as a hung worker (killed, reported).
+DEFAULT_TIMEOUT_S = 300.0
+
+
+class NativeError(Exception):
+    """The native binary is missing, crashed, hung, or broke the protocol."""
+
+
+def native_binary() -> Path:
+    """$TOONFLECT_NATIVE, else toolchain/native/target/release/toonflect-native."""
+    env = os.environ.get("TOONFLECT_NATIVE")
+    return Path(env) if env else _DEFAULT_BINARY
+
+
+def _checked_binary() -> Path:
+    path = native_binary()
+    if not path.is_file() or not os.access(path, os.X_OK):
+        raise NativeError(
+            f"toonflect-native not found at {path}: run `make setup` to build it "
+            "(or set $TOONFLECT_NATIVE to a built binary)"
+        )
+    return path
+
+
+@functools.lru_cache(maxsize=None)
+def _versions_of(path: str) -> dict:
+    try:
+        proc = subprocess.run([path, "version"], capture_output=True, timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise NativeError(f"`{path} version` failed: {e}") from None
+    if proc.returncode != 0:
+        raise NativeError(
+            f"`{path} version` exited with {proc.returncode}: {proc.stderr.decode(errors='replace').strip()}"
+        )
+    try:
+        return json.loads(proc.stdout)
+    except ValueError:
+        raise NativeError(f"`{path} version` printed no JSON: {proc.stdout[:200]!r}") from None
+
+
+def versions() -> dict:
+    """Exact tool versions (glslang, spirv_tools, naga, native, ...), cached per binary."""
+    return dict(_versions_of(str(_checked_binary())))
+
+
+def encode_spirv(data: bytes) -> str:
+    return base64.b64encode(data).decode("ascii")
+
+
+def decode_spirv(text: str) -> bytes:
+    return base64.b64decode(text)
+
+
+def _describe(req: dict) -> str:
+    what = f"id={req.get('id')!r} op={req.get('op')!r}"
+    for key in ("name", "stage", "targets", "entry"):
+        if key in req:
+            what += f" {key}={req[key]!r}"
+    return what
+
+
+class _Worker:
+    """One `toonflect-native serve` process, started on first use and after a crash."""
+
+    def __init__(self, index: int, timeout: float | None):
+        self.index = index
+        self.timeout = timeout
+        self.proc: subprocess.Popen | None = None
+        self._stderr = None
+        self._buf = b""
+
+    def _start(self) -> None:
+        path = _checked_binary()
+        self._stderr = tempfile.TemporaryFile()
+        try:
+            self.proc = subprocess.Popen(
+                [str(path), "serve"],
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=self._stderr,
+                bufsize=0,
+            )
+        except OSError as e:
+            self.proc = None
+            raise NativeError(f"could not start {path}: {e}") from None
+        self._buf = b""
+
+    def _stderr_tail(self) -> str:
+        if self._stderr is None:
+            return ""
+        try:
+            self._stderr.seek(0)
+            data = self._stderr.read()[-2000:]
+        except (OSError, ValueError):
+            return ""
+        return data.decode("utf-8", errors="replace").strip()
+
+    def _died(self, req: dict, why: str) -> NativeError:
+        proc, self.proc = self.proc, None
+        code = None
+        if proc is not None:
+            try:
+                proc.kill()
+            except OSError:
+                pass
+            try:
+                code = proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                pass
+            for f in (proc.stdin, proc.stdout):
+                try:
+                    if f:
+                        f.close()
+                except OSError:
+                    pass
+        tail = self._stderr_tail()
+        msg = f"toonflect-native worker {self.index} {why} (exit code {code}) on request {_describe(req)}"
+        if tail:
+            msg += f"; stderr: {tail}"
+        return NativeError(msg)
+
+    def _read_line(self, req: dict) -> bytes:
+        assert self.proc is not None and self.proc.stdout is not None
+        fd = self.proc.stdout.fileno()
+        while b"\n" not in self._buf:
+            if self.timeout is not None:
+                ready, _, _ = select.select([fd], [], [], self.timeout)
+                if not ready:
+                    raise self._died(req, f"timed out after {self.timeout:g} s")
+            chunk = os.read(fd, 1 << 20)
+            if not chunk:
+                raise self._died(req, "died")
+            self._buf += chunk
+        line, _, self._buf = self._buf.partition(b"\n")
+        return line
+
+    def call(self, req: dict) -> dict:
+        if self.proc is None or self.proc.poll() is not None:
+            self.proc = None
+            self._start()
+        assert self.proc is not None and self.proc.stdin is not None
+        data = (json.dumps(req, separators=(",", ":")) + "\n").encode("utf-8")
+        try:
+            self.proc.stdin.write(data)
+            self.proc.stdin.flush()
+        except (BrokenPipeError, OSError):
+            raise self._died(req, "died") from None
+        line = self._read_line(req)
+        try:
+            resp = json.loads(line)
+        except ValueError:
+            raise self._died(req, f"broke the protocol (not JSON: {line[:200]!r})") from None
+        if not isinstance(resp, dict) or resp.get("id") != req.get("id"):
+            raise self._died(req, f"broke the protocol (answered id {resp.get('id') if isinstance(resp, dict) else None!r})")
+        return resp
+
+    def close(self) -> None:
+        proc, self.proc = self.proc, None
+        if proc is not None:
+            try:
+                if proc.stdin:
+                    proc.stdin.close()
+            except OSError:
+                pass
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait(timeout=5)
+            if proc.stdout:
+                proc.stdout.close()
+        if self._stderr is not None:
+            self._stderr.close()
+            self._stderr = None
+
+
+class NativePool:
+    """A pool of `toonflect-native serve` processes (started lazily, one per worker).
+
+    `run(requests)` assigns each request a fresh id (the caller's dicts are not modified),
+    sends them over the workers and returns the responses in request order. A worker that
+    dies is reported as NativeError naming the request it was on, and is restarted for later
+    calls. Use as a context manager, or call close().
+    """
+
+    def __init__(self, workers: int | None = None, timeout: float | None = DEFAULT_TIMEOUT_S):
+        n = workers if workers is not None else (os.cpu_count() or 1)
+        if n < 1:
+            raise ValueError("workers must be at least 1")
+        self._workers = [_Worker(i, timeout) for i in range(n)]
+        self._ids = itertools.count(1)
+        self._lock = threading.Lock()      # one run() at a time
+        self._closed = False
+
+    @property
+    def workers(self) -> int:
+        return len(self._workers)
+
+    def __enter__(self) -> "NativePool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def call(self, request: dict) -> dict:
+        return self.run([request])[0]
+
+    def run(self, requests: list[dict]) -> list[dict]:
+        if self._closed:
+            raise NativeError("NativePool is closed")
+        if not requests:
+            return []
+        with self._lock:
+            reqs = []
+            for r in requests:
+                if not isinstance(r, dict):
+                    raise TypeError("requests must be dicts")
+                d = dict(r)
+                d["id"] = next(self._ids)
+                reqs.append(d)
+            results: list[dict | None] = [None] * len(reqs)
+            errors: list[tuple[int, BaseException]] = []
+            it = iter(range(len(reqs)))
+            it_lock = threading.Lock()
+
+            def feed(worker: _Worker) -> None:
+                while True:
+                    with it_lock:
+                        if errors:
+                            return
+                        i = next(it, None)
+                    if i is None:
+                        return
+                    try:
+                        resp = worker.call(reqs[i])
+                    except BaseException as e:  # noqa: BLE001 - reported below
+                        with it_lock:
+                            errors.append((i, e))
+                        return
+                    del resp["id"]
+                    results[i] = resp
+
+            active = self._workers[: min(len(self._workers), len(reqs))]
+            if len(active) == 1:
+                feed(active[0])
+            else:
+                threads = [threading.Thread(target=feed, args=(w,), daemon=True) for w in active]
+                for t in threads:
+                    t.start()
+                for t in threads:
+                    t.join()
+            if errors:
+                errors.sort(key=lambda e: e[0])
+                err = errors[0][1]
+                if isinstance(err, NativeError):
+                    raise NativeError(str(err)) from None
+                raise err
+            return results  # type: ignore[return-value]
+
+    def close(self) -> None:
+        self._closed = True
+        for w in self._workers:
+            w.close()
+
+    def __del__(self):
+        try:
+            if not self._closed:
+                self.close()
+        except Exception:
+            pass

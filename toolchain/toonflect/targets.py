@@ -1,0 +1,49 @@
+"""Target definitions: `targets/<name>.toml` (schema: docs/schemas/target.schema.json).
+
+The five targets are fixed by what the native compiler can produce; the files say how each
+is produced and validated and which conventions an integrator must know.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import UsageError
+from .paths import TARGETS
+from .schema import load_toml
+
+ORDER = ["spirv", "wgsl", "hlsl", "glsl300es", "glsl310es"]
+
+
+@dataclass(frozen=True)
+class Target:
+    name: str
+    extension: str
+    summary: str
+    validated_by: tuple[str, ...]
+    optional_validators: tuple[str, ...]
+    conventions: dict
+
+
+def load_all() -> dict[str, Target]:
+    out = {}
+    for name in ORDER:
+        data = load_toml(TARGETS / f"{name}.toml", "target")
+        t = data["target"]
+        out[name] = Target(name, t["extension"], t["summary"], tuple(t["validated_by"]),
+                           tuple(t.get("optional_validators", [])), dict(data["conventions"]))
+    return out
+
+
+def parse_targets(spec: str | None, known: dict[str, Target]) -> list[str]:
+    if not spec:
+        return list(known)
+    names = [s.strip() for s in spec.split(",") if s.strip()]
+    for n in names:
+        if n not in known:
+            raise UsageError(f"--targets: unknown target '{n}' (known: {', '.join(known)})")
+    return [n for n in known if n in names]
+
+
+def output_name(stage_file: str, target: Target) -> str:
+    """toon.frag -> toon.frag.spv / toon.frag.wgsl / toon.frag.hlsl / toon.frag.glsl"""
+    return f"{stage_file}.{target.extension}"
