@@ -314,6 +314,27 @@ def test_binding_kind_mismatch_is_named(tmp_path):
 
 @needs_dawn
 @needs_tools
+def test_declared_but_unbound_resource_stays_out_of_the_layout(tmp_path):
+    """naga keeps declarations the entry point never uses (a shared header's resources): one
+    that no draw binds is left out of the bind group layout, as exec_vulkan leaves it out."""
+    def m(s, d):
+        w = d / "composite.frag.wgsl"
+        w.write_text("@group(1) @binding(7)\nvar t_unused: texture_2d<f32>;\n"
+                     "@group(2) @binding(0)\nvar<uniform> u_unused: vec4<f32>;\n" + w.read_text())
+    res = exec_dawn.execute(build_scene(tmp_path / "s", frames=1, mutate=m))
+    assert np.array_equal(res.images[0], expected_image(0))
+
+
+@needs_dawn
+@needs_tools
+def test_used_but_unbound_resource_is_named(tmp_path):
+    def m(s, d):
+        del s["frames"][0]["passes"][1]["draws"][0]["bindings"][3]      # the sampler
+    _raises(tmp_path, m, "pipeline 'composite'", "@binding(3)")
+
+
+@needs_dawn
+@needs_tools
 def test_compat_mode_refuses_per_target_blend(tmp_path):
     """Compatibility mode: every colour target must have the same blend state (and write mask),
     so blending only the rgba8 target of an rgba8 + rg32uint MRT pipeline is refused."""

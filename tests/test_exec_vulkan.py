@@ -8,6 +8,7 @@ k/255 or blends to an exact k/255.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -194,6 +195,30 @@ def test_depth_tested_indexed_quads_two_frames(tmp_path, spirv):
     assert not np.array_equal(result.images[0], result.images[1])
 
 
+def test_culling_is_applied(tmp_path, spirv):
+    """The quads are clockwise on screen: declared counter-clockwise, back-face culling
+    removes them both."""
+    script_dir = depth_script(tmp_path, spirv)
+    script = json.loads((script_dir / "frame.json").read_text())
+    script["pipelines"]["quads"]["front_face"] = "ccw"
+    (script_dir / "frame.json").write_text(json.dumps(script))
+    result = run(script_dir)
+    assert_image(result.images[0], solid((51, 102, 153, 255)))
+
+
+def test_driver_environment_is_left_as_found(tmp_path, spirv, monkeypatch):
+    monkeypatch.delenv("VK_ICD_FILENAMES", raising=False)
+    monkeypatch.delenv("VK_DRIVER_FILES", raising=False)
+    script_dir = depth_script(tmp_path, spirv)
+    assert "llvmpipe" in exec_vulkan.execute(script_dir, device="LLVMpipe").device
+    assert "VK_ICD_FILENAMES" not in os.environ and "VK_DRIVER_FILES" not in os.environ
+    icd = exec_vulkan._lavapipe_icd()
+    if icd is not None:                     # a caller's choice is kept, not overwritten
+        monkeypatch.setenv("VK_ICD_FILENAMES", icd)
+        assert "llvmpipe" in exec_vulkan.execute(script_dir).device
+        assert os.environ["VK_ICD_FILENAMES"] == icd and "VK_DRIVER_FILES" not in os.environ
+
+
 def test_deterministic_and_timed(tmp_path, spirv):
     script_dir = depth_script(tmp_path, spirv)
     first = exec_vulkan.execute(script_dir)
@@ -276,17 +301,17 @@ def test_mrt_uint_ids_resolved_by_fullscreen_pass(tmp_path, spirv):
 # ---------------------------------------------------------------------------------------------
 # 3. A sampled texture (initial data) + nearest/repeat sampler, bound in set 1 only
 # ---------------------------------------------------------------------------------------------
-def test_sampled_texture_nearest_repeat(tmp_path, spirv):
-    texels = np.zeros((4, 4, 4), np.uint8)                      # rows top to bottom
-    for j in range(4):
-        for i in range(4):
-            texels[j, i] = (i * 60, j * 60, 100 + 10 * (i + j), 255)
+RAMP = np.array([[(i * 60, j * 60, 100 + 10 * (i + j), 255) for i in range(4)]
+                 for j in range(4)], np.uint8)                 # 4x4, rows top to bottom
+
+
+def sampled_script(tmp_path, spirv, filt, address):
     script = {
         "textures": {"ramp": {"width": 4, "height": 4, "format": "rgba8unorm",
                               "data": "blobs/ramp.bin", "sampled": True,
                               "render_target": False},
                      "color": target()},
-        "samplers": {"nearest": {"filter": "nearest", "address": "repeat"}},
+        "samplers": {"smp": {"filter": filt, "address": address}},
         "buffers": {},
         "shader_modules": modules(spirv, "fullscreen.vert", "sample.frag"),
         "pipelines": {"show": fullscreen_pipeline("sample.frag")},
@@ -298,13 +323,47 @@ def test_sampled_texture_nearest_repeat(tmp_path, spirv):
                         "bindings": [{"set": 1, "binding": 0, "kind": "texture",
                                       "resource": "ramp"},
                                      {"set": 1, "binding": 1, "kind": "sampler",
-                                      "resource": "nearest"}]}]}],
+                                      "resource": "smp"}]}]}],
             "output": "color"}],
     }
-    result = run(write_script(tmp_path, script, {"blobs/ramp.bin": texels}))
-    # uv = 2 * pixel centre / size, repeated: texel column (x mod 32) // 8, row (y mod 24) // 6
+    return write_script(tmp_path, script, {"blobs/ramp.bin": RAMP})
+
+
+@pytest.mark.parametrize("address", ["repeat", "mirror", "clamp"])
+def test_sampled_texture_nearest(tmp_path, spirv, address):
+    """uv = 2 * pixel centre / size covers the 4x4 texture twice; texture row 0 is the top."""
+    result = run(sampled_script(tmp_path, spirv, "nearest", address))
     ys, xs = np.mgrid[0:H, 0:W]
-    assert_image(result.images[0], texels[(ys % 24) // 6, (xs % 32) // 8])
+    i, j = xs // 8, ys // 6                 # texel index in [0, 8): which of 8 texel widths
+    if address == "repeat":
+        i, j = i % 4, j % 4
+    elif address == "mirror":
+        i, j = np.where(i < 4, i, 7 - i), np.where(j < 4, j, 7 - j)
+    else:
+        i, j = np.minimum(i, 3), np.minimum(j, 3)
+    assert_image(result.images[0], RAMP[j, i])
+
+
+def test_sampled_texture_linear_clamp(tmp_path, spirv):
+    """Bilinear filtering against a float reference (filter weights may round by one)."""
+    result = run(sampled_script(tmp_path, spirv, "linear", "clamp"))
+    ys, xs = np.mgrid[0:H, 0:W]
+
+    def taps(coord):                         # texel indices and weight, clamped to the edge
+        t = coord * 4 - 0.5
+        i0 = np.floor(t)
+        f = t - i0
+        return (np.clip(i0, 0, 3).astype(int), np.clip(i0 + 1, 0, 3).astype(int), f)
+
+    u = (xs + 0.5) / W * 2
+    v = (ys + 0.5) / H * 2
+    i0, i1, fu = taps(u)
+    j0, j1, fv = taps(v)
+    r = RAMP.astype(np.float64)
+    want = ((1 - fv)[..., None] * ((1 - fu)[..., None] * r[j0, i0] + fu[..., None] * r[j0, i1])
+            + fv[..., None] * ((1 - fu)[..., None] * r[j1, i0] + fu[..., None] * r[j1, i1]))
+    diff = np.abs(result.images[0].astype(np.float64) - want)
+    assert diff.max() <= 1.0, diff.max()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -474,3 +533,39 @@ def test_spirv_reader_finds_statically_used_resources(spirv):
     assert list(module.entry_points) == [(4, "main")]
     assert module.used_resources("fragment", "main") == {(0, 3): "texture",
                                                          (1, 0): "storage_buffer"}
+
+
+def test_compute_rg32uint_storage_texture_with_uniforms(tmp_path, spirv):
+    """A dispatch reading a UBO writes an rg32uint storage texture; the resolve pass of the
+    MRT test reads it with texelFetch. Two frames, two divisors."""
+    script = {
+        "textures": {"ids": {"width": W, "height": H, "format": "rg32uint", "data": None,
+                             "sampled": True, "storage": True, "render_target": False},
+                     "color": target()},
+        "samplers": {},
+        "buffers": {"params": {"usage": "uniform", "size": 16, "data": None}},
+        "shader_modules": modules(spirv, "ids.comp", "fullscreen.vert", "resolve_ids.frag"),
+        "pipelines": {"ids": {"compute": "ids.comp"},
+                      "resolve": fullscreen_pipeline("resolve_ids.frag")},
+        "frames": [{"buffers": {"params": f"blobs/params{i}.bin"}, "passes": [
+            {"name": "ids", "kind": "compute", "dispatches": [
+                {"pipeline": "ids", "groups": [W // 8, H // 8, 1],
+                 "bindings": [{"set": 0, "binding": 0, "kind": "uniform_buffer",
+                               "resource": "params"},
+                              {"set": 0, "binding": 1, "kind": "storage_texture",
+                               "resource": "ids"}]}]},
+            {"name": "resolve", "color": [{"texture": "color", "clear": [0, 0, 0, 0]}],
+             "depth": None,
+             "draws": [{"pipeline": "resolve", "vertex_buffer": None, "index_buffer": None,
+                        "count": 3, "bindings": [{"set": 0, "binding": 0, "kind": "texture",
+                                                  "resource": "ids"}]}]}],
+            "output": "color"} for i in range(2)],
+    }
+    divisors = (8, 16)
+    blobs = {f"blobs/params{i}.bin": np.array([d, 0, 0, 0], np.uint32)
+             for i, d in enumerate(divisors)}
+    result = run(write_script(tmp_path, script, blobs))
+    ys, xs = np.mgrid[0:H, 0:W]
+    for image, d in zip(result.images, divisors):
+        want = np.stack([(xs // d) * 30, ys, np.zeros_like(xs), np.full_like(xs, 255)], -1)
+        assert_image(image, want.astype(np.uint8))

@@ -266,7 +266,7 @@ def test_reflection_matches_spirv_cross(tmp_path, compiled, translated):
             members = cross["types"][b["type"]]["members"]
             assert [m["name"] for m in mine["members"]] == [m["name"] for m in members], key
             assert [m["offset"] for m in mine["members"]] == [m["offset"] for m in members], key
-            assert mine["name"] == b["name"]
+            assert mine["type_name"] == b["name"]   # spirv-cross names blocks by type
         for pc in cross.get("push_constants", []):
             members = cross["types"][pc["type"]]["members"]
             assert [m["offset"] for m in refl["push_constants"]["members"]] == [m["offset"] for m in members]

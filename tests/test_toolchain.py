@@ -66,7 +66,7 @@ def test_outputs_pass_the_standalone_validators(built_pack):
 
 
 def _reflect(spv: Path) -> dict:
-    p = subprocess.run(["spirv-cross", "--reflect", str(spv)], capture_output=True, text=True, check=True)
+    p = subprocess.run(["spirv-cross", str(spv), "--reflect"], capture_output=True, text=True, check=True)
     return json.loads(p.stdout)
 
 
@@ -123,9 +123,12 @@ def test_target_bindings_round_trip_to_the_same_sets_and_bindings(built_pack, tm
         spv = tmp_path / "x.spv"
         spv.write_bytes(base64.b64decode(resp["spirv"]))
         got = _spirv_cross_resources(_reflect(spv))
-        want = {(x["set"], x["binding"]) for x in s["resources"]}
-        assert set(got) == want, (key, t)
+        used = {(x["set"], x["binding"]) for x in s["resources"] if x["used"]}
+        declared = {(x["set"], x["binding"]) for x in s["resources"]}
+        assert used <= set(got) <= declared, (key, t)      # the round trips may drop unused ones
         for x in s["resources"]:
+            if (x["set"], x["binding"]) not in got:
+                continue
             if t == "wgsl":
                 assert x["targets"]["wgsl"] == {"group": x["set"], "binding": x["binding"]}
             if x["kind"] == "uniform_buffer":
@@ -141,11 +144,13 @@ def test_glsl_es_binding_names_exist_in_the_text(built_pack):
             for b in te["uniform_blocks"]:
                 assert re.search(rf"\buniform\s+{re.escape(b['name'])}\b", text), (key, t, b)
             for smp in te["samplers"]:
-                assert re.search(rf"\buniform\s+\w*sampler\w*\s+{re.escape(smp['name'])}\s*;", text), (key, t, smp)
+                assert re.search(rf"\buniform\s+(?:\w+\s+)*\w*sampler\w*\s+{re.escape(smp['name'])}\s*;", text), (key, t, smp)
             units = [smp["unit"] for smp in te["samplers"]]
             assert units == list(range(len(units)))
             for r in s["resources"]:
                 g = r["targets"][t]
+                if not r["used"] and g == {"declared": False}:
+                    continue          # naga's GLSL writer drops unused resources
                 if r["kind"] == "uniform_buffer":
                     assert g["block"] in {b["name"] for b in te["uniform_blocks"]}
                 elif r["kind"] in ("texture", "sampler"):

@@ -17,7 +17,8 @@
 //
 // Each shader module's "wgsl" entry is used: naga's WGSL (y-up NDC, as WebGPU wants).
 // FrameScript set/binding = WGSL @group/@binding. Bind group layouts are explicit, built from
-// the @group/@binding declarations in the pipeline's WGSL modules (the bound resource decides
+// the @group/@binding declarations in the pipeline's WGSL modules that its draws bind (the
+// union over the script, as exec_vulkan does; the bound resource decides
 // float vs unfilterable-float and filtering vs non-filtering); every group below the highest
 // one used gets a layout, an empty one where the shaders declare nothing, and a bind group.
 // Besides FrameScript v1 it runs the compute extension exec_vulkan.py runs ("kind": "compute"
@@ -53,8 +54,8 @@
 //     with a non-comparison sampler are refused; texture_2d<f32> on a depth32float texture
 //     ("unfilterable-float", nearest sampler) works. Copying into depth32float is refused
 //     (WebGPU in general), so a depth texture with "data" fails.
-//   * One view per texture (compat refuses different views of a texture in one draw): this
-//     executor makes one whole-texture view per texture and uses it everywhere.
+//   * Compat refuses views of one texture with different ranges in one draw; this executor
+//     makes one whole-texture view per texture and uses it everywhere, so it never meets that.
 //   * No timestamp queries on GLES (gpu_ms = null).
 //   Dawn's messages name more compat limits not exercised here: @builtin(vertex_index) /
 //   instance_index each take a vertex attribute slot, no sample_mask / sample_index, no fine
@@ -405,12 +406,15 @@ async function main() {
     return mod;
   }
   // The resource bound at (set, binding) by the first draw of each pipeline (chooses
-  // filtering / unfilterable where the WGSL type alone does not say).
+  // filtering / unfilterable where the WGSL type alone does not say), and which
+  // (set, binding)s the draws of each pipeline bind at all.
   const firstBinding = {};
+  const boundBy = {};
   for (const fr of frames) {
     for (const p of fr.passes || []) {
       for (const d of workItems(p)) {
         for (const b of d.bindings || []) {
+          (boundBy[d.pipeline] ??= new Set()).add(`${b.set}/${b.binding}`);
           const k = `${d.pipeline}/${b.set}/${b.binding}`;
           if (!(k in firstBinding)) {
             firstBinding[k] = b.kind === 'sampler' ? samplers[b.resource]
@@ -432,6 +436,10 @@ async function main() {
       if (!modules[p[stage]]) fail(`pipeline '${name}': unknown ${stage} shader module '${p[stage]}'`);
       await shaderModule(p[stage]);
       for (const decl of wgslDecls[p[stage]]) {
+        // A declaration no draw binds stays out of the layout (naga keeps every declaration
+        // of the source, used or not); if the entry point does use it, Dawn's pipeline error
+        // names it.
+        if (!(boundBy[name] ?? new Set()).has(`${decl.group}/${decl.binding}`)) continue;
         const g = byGroup.get(decl.group) ?? new Map();
         byGroup.set(decl.group, g);
         const prev = g.get(decl.binding);

@@ -152,13 +152,13 @@ SHADER_STAGES = {"vertex": "VK_SHADER_STAGE_VERTEX_BIT",
                  "compute": "VK_SHADER_STAGE_COMPUTE_BIT"}
 SPIRV_EXECUTION_MODELS = {"vertex": 0, "fragment": 4, "compute": 5}
 
-# binding kind -> (descriptor type, resource table, required usage, written by the shader?)
+# binding kind -> (descriptor type, resource table, the usage / texture flag it needs)
 BINDING_KINDS = {
-    "uniform_buffer": ("VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER", "buffers", "uniform", False),
-    "storage_buffer": ("VK_DESCRIPTOR_TYPE_STORAGE_BUFFER", "buffers", "storage", True),
-    "texture": ("VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE", "textures", "sampled", False),
-    "storage_texture": ("VK_DESCRIPTOR_TYPE_STORAGE_IMAGE", "textures", "storage", True),
-    "sampler": ("VK_DESCRIPTOR_TYPE_SAMPLER", "samplers", None, False),
+    "uniform_buffer": ("VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER", "buffers", "uniform"),
+    "storage_buffer": ("VK_DESCRIPTOR_TYPE_STORAGE_BUFFER", "buffers", "storage"),
+    "texture": ("VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE", "textures", "sampled"),
+    "storage_texture": ("VK_DESCRIPTOR_TYPE_STORAGE_IMAGE", "textures", "storage"),
+    "sampler": ("VK_DESCRIPTOR_TYPE_SAMPLER", "samplers", None),
 }
 
 # Device features a shader may need; each is enabled when the device has it.
@@ -230,7 +230,7 @@ class _Script:
         j = self.json
         if j.get("version") != 1:
             raise ExecutorError(f"{path}: unsupported FrameScript version {j.get('version')!r}")
-        self.width, self.height = int(j["width"]), int(j["height"])
+        int(j["width"]), int(j["height"])    # required; attachments carry their own sizes
         self.textures: dict = j.get("textures", {})
         self.samplers: dict = j.get("samplers", {})
         self.buffers: dict = j.get("buffers", {})
@@ -423,7 +423,7 @@ class _Script:
             if not (isinstance(b.get("set"), int) and isinstance(b.get("binding"), int)
                     and b["set"] >= 0 and b["binding"] >= 0):
                 raise ExecutorError(f"{bwhere}: set and binding must be non-negative integers")
-            _dtype, table, need, _write = BINDING_KINDS[kind]
+            _dtype, table, need = BINDING_KINDS[kind]
             res = self.lookup(table, b.get("resource"), bwhere)
             if table == "buffers" and need not in self.buffer_usages(b["resource"]):
                 raise ExecutorError(f"{bwhere}: buffer {b['resource']!r} lacks usage {need!r}")
@@ -770,6 +770,7 @@ class _VulkanRun:
         self.instance = self.device = self.messenger = None
         self._debug_callback = None      # the cffi callback; must outlive the instance
         self._destroy_messenger = None
+        self._staging = (None, None)
         self.textures: dict[str, _Texture] = {}
         self.samplers: dict = {}
         self.buffers: dict[str, _Buffer] = {}
@@ -1646,24 +1647,30 @@ class _VulkanRun:
     # 6. Teardown
     # =========================================================================================
     def destroy(self):
-        if self.device is not None:
-            vk.vkDeviceWaitIdle(self.device)
-            for buffer, memory, _mapped in self.readback.values():
-                vk.vkUnmapMemory(self.device, memory)
-            for buf in self.buffers.values():
-                if buf.mapped is not None:
-                    vk.vkUnmapMemory(self.device, buf.memory)
-            while self._owned:
-                destroy, handle = self._owned.pop()
-                destroy(handle)
-            vk.vkDestroyDevice(self.device, None)
-            self.device = None
-        if self.messenger is not None:
-            self._destroy_messenger(self.instance, self.messenger, None)
-            self.messenger = None
-        if self.instance is not None:
-            vk.vkDestroyInstance(self.instance, None)
-            self.instance = None
+        """Everything, in reverse order of creation; the instance (and with it the messenger
+        that calls back into this object) goes last and goes even if something before fails."""
+        try:
+            if self.device is not None:
+                vk.vkDeviceWaitIdle(self.device)
+                for _buffer, memory, _mapped in self.readback.values():
+                    vk.vkUnmapMemory(self.device, memory)
+                for buf in self.buffers.values():
+                    if buf.mapped is not None:
+                        vk.vkUnmapMemory(self.device, buf.memory)
+                while self._owned:
+                    destroy, handle = self._owned.pop()
+                    destroy(handle)
+                vk.vkDestroyDevice(self.device, None)
+                self.device = None
+        finally:
+            try:
+                if self.messenger is not None:
+                    self._destroy_messenger(self.instance, self.messenger, None)
+                    self.messenger = None
+            finally:
+                if self.instance is not None:
+                    vk.vkDestroyInstance(self.instance, None)
+                    self.instance = None
 
 
 def execute(script_dir: Path, *, device: str | None = None, validation: bool = False) -> Result:

@@ -112,15 +112,18 @@ def glsl_binding(r: dict, b: dict) -> dict:
     if r["kind"] in ("uniform_buffer", "storage_buffer"):
         key = "uniform_blocks" if r["kind"] == "uniform_buffer" else "storage_blocks"
         names = [e["name"] for e in b.get(key, []) if [e["set"], e["binding"]] == sb]
-        return {"block": names[0]} if names else {}
+        return {"block": names[0]} if names else {"declared": False}
     units = _sampler_units(b.get("samplers", []))
     if r["kind"] == "texture":
-        return {"sampler_uniforms": [{"name": s["name"], "texture_unit": s["unit"], "sampler": s.get("sampler")}
-                                     for s in units if list(s["texture"]) == sb]}
-    if r["kind"] == "sampler":
-        return {"sampler_uniforms": [{"name": s["name"], "texture_unit": s["unit"], "texture": s["texture"]}
-                                     for s in units if list(s.get("sampler") or []) == sb]}
-    return {}
+        found = [{"name": s["name"], "texture_unit": s["unit"], "sampler": s.get("sampler")}
+                 for s in units if list(s["texture"]) == sb]
+    elif r["kind"] == "sampler":
+        found = [{"name": s["name"], "texture_unit": s["unit"], "texture": s["texture"]}
+                 for s in units if list(s.get("sampler") or []) == sb]
+    else:
+        return {}
+    # naga's GLSL writer drops resources the stage never uses: then there is nothing to bind
+    return {"sampler_uniforms": found} if found else {"declared": False}
 
 
 def _target_entry(res: StageResult, t: str, rel: str) -> dict:

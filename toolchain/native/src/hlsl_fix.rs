@@ -19,6 +19,30 @@ pub const SAMPLER_INDEX_ARRAY_SPACE: u8 = 252;
 pub const IMMEDIATES_REGISTER: u32 = 0;
 pub const IMMEDIATES_SPACE: u8 = 254;
 
+/// The fixed patterns of this module, compiled once per process.
+fn re(i: usize) -> &'static Regex {
+    static ALL: std::sync::OnceLock<Vec<Regex>> = std::sync::OnceLock::new();
+    &ALL.get_or_init(|| {
+        [
+        r"register\(\s*([a-z])(\d+)\s*(?:,\s*space(\d+)\s*)?\)",
+        r"^(SamplerState|SamplerComparisonState)\s+(nagaSamplerHeap|nagaComparisonSamplerHeap)\[\d+\]\s*:\s*register\(.*\);\s*$",
+        r"^StructuredBuffer<uint>\s+(nagaGroup(\d+)SamplerIndexArray\w*)\s*:\s*(register\(.*\));\s*$",
+        r"^static const (SamplerState|SamplerComparisonState)\s+(\w+)\s*=\s*(nagaSamplerHeap|nagaComparisonSamplerHeap)\[(\w+)\[(\d+)\]\];\s*$",
+        r"\s*:\s*register\([^)]*\)",
+        r"^(globallycoherent\s+)?RW(Texture[0-9A-Za-z]+)<([^>]*)>\s+(\w+)\s*:\s*(register\(.*\));\s*$",
+        r"\((\w+)((?:\[\d+\])+)\)0\b",
+        r"^[A-Za-z_][\w<>, ]*\s\w+\([^;]*\)\s*\{?\s*$",
+        r"\d+",
+        r"^[A-Za-z_][\w<>, ]*\s(\w+)\([^;]*\)\s*\{?\s*$",
+        r"^static\s+(const\s+)?([\w<>, ]+?)\s+(\w+)((?:\[\d+\])*)\s*=\s*(.+);\s*$",
+        r"\b(\w+)\s*\(",
+        ]
+        .iter()
+        .map(|p| Regex::new(p).expect("static regex"))
+        .collect()
+    })[i]
+}
+
 pub struct Rewritten {
     pub text: String,
     pub rewrites: Vec<String>,
@@ -28,7 +52,7 @@ pub struct Rewritten {
 
 /// Parses `register(x<N>[, space<M>])` into (class, N, M).
 fn parse_register(s: &str) -> Option<(char, u32, u32)> {
-    let re = Regex::new(r"register\(\s*([a-z])(\d+)\s*(?:,\s*space(\d+)\s*)?\)").unwrap();
+    let re = re(0);
     let c = re.captures(s)?;
     let class = c[1].chars().next()?;
     let reg = c[2].parse().ok()?;
@@ -60,9 +84,9 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     let mut no_storage_format = false;
 
     // 1. Sampler heap -> plain sampler declarations at register(s<binding>, space<set>).
-    let heap_re = Regex::new(r"^(SamplerState|SamplerComparisonState)\s+(nagaSamplerHeap|nagaComparisonSamplerHeap)\[\d+\]\s*:\s*register\(.*\);\s*$").unwrap();
-    let index_re = Regex::new(r"^StructuredBuffer<uint>\s+(nagaGroup(\d+)SamplerIndexArray\w*)\s*:\s*(register\(.*\));\s*$").unwrap();
-    let sampler_re = Regex::new(r"^static const (SamplerState|SamplerComparisonState)\s+(\w+)\s*=\s*(nagaSamplerHeap|nagaComparisonSamplerHeap)\[(\w+)\[(\d+)\]\];\s*$").unwrap();
+    let heap_re = re(1);
+    let index_re = re(2);
+    let sampler_re = re(3);
     let mut index_groups: HashMap<String, u32> = HashMap::new();
     let mut changed = false;
     for line in lines.iter_mut() {
@@ -105,7 +129,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         if (line.starts_with("ConstantBuffer<") || line.starts_with("cbuffer "))
             && line.contains(&format!("register(b{IMMEDIATES_REGISTER}, {imm})"))
         {
-            let re = Regex::new(r"\s*:\s*register\([^)]*\)").unwrap();
+            let re = re(4);
             *line = format!("[[vk::push_constant]] {}", re.replace(line, ""));
             changed = true;
         }
@@ -115,7 +139,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     }
 
     // 3. Storage image formats.
-    let rw_re = Regex::new(r"^(globallycoherent\s+)?RW(Texture[0-9A-Za-z]+)<([^>]*)>\s+(\w+)\s*:\s*(register\(.*\));\s*$").unwrap();
+    let rw_re = re(5);
     let mut changed = false;
     for line in lines.iter_mut() {
         if let Some(c) = rw_re.captures(line) {
@@ -145,10 +169,10 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     // 4. Zero-valued arrays `(T[N])0` with N > 1: glslang 12 reads the cast as an array
     //    constructor ("array constructor needs one argument per array element"). Replace them
     //    with calls to generated helpers that fill the array in a loop.
-    let zero_re = Regex::new(r"\((\w+)((?:\[\d+\])+)\)0\b").unwrap();
+    let zero_re = re(6);
     let mut helpers: Vec<(usize, String)> = Vec::new(); // (insert before line, code)
     let mut made: HashSet<String> = HashSet::new();
-    let fn_start_re = Regex::new(r"^[A-Za-z_][\w<>, ]*\s\w+\([^;]*\)\s*\{?\s*$").unwrap();
+    let fn_start_re = re(7);
     for i in 0..lines.len() {
         if !zero_re.is_match(&lines[i]) {
             continue;
@@ -156,7 +180,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         let caps: Vec<(String, Vec<u32>)> = zero_re
             .captures_iter(&lines[i])
             .map(|c| {
-                let dims = Regex::new(r"\d+").unwrap().find_iter(&c[2]).map(|m| m.as_str().parse().unwrap_or(1)).collect();
+                let dims = re(8).find_iter(&c[2]).map(|m| m.as_str().parse().unwrap_or(1)).collect();
                 (c[1].to_string(), dims)
             })
             .collect();
@@ -199,7 +223,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         }
         let replaced = zero_re
             .replace_all(&lines[i], |c: &regex::Captures| {
-                let dims: Vec<String> = Regex::new(r"\d+").unwrap().find_iter(&c[2]).map(|m| m.as_str().to_string()).collect();
+                let dims: Vec<String> = re(8).find_iter(&c[2]).map(|m| m.as_str().to_string()).collect();
                 if dims.len() == 1 && dims[0] == "1" {
                     c[0].to_string()
                 } else {
@@ -227,13 +251,13 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     // 5. `static` globals initialised by a call to a function of the file (glslang 12 reports
     //    "Recursion detected" for ZeroValue*/Construct* helpers called from global
     //    initialisers): declare them without initialiser and assign at the top of the entry point.
-    let fn_re = Regex::new(r"^[A-Za-z_][\w<>, ]*\s(\w+)\([^;]*\)\s*\{?\s*$").unwrap();
+    let fn_re = re(9);
     let functions: HashSet<String> = lines
         .iter()
         .filter_map(|l| fn_re.captures(l).map(|c| c[1].to_string()))
         .collect();
-    let static_re = Regex::new(r"^static\s+(const\s+)?([\w<>, ]+?)\s+(\w+)((?:\[\d+\])*)\s*=\s*(.+);\s*$").unwrap();
-    let call_re = Regex::new(r"\b(\w+)\s*\(").unwrap();
+    let static_re = re(10);
+    let call_re = re(11);
     let mut moved: Vec<String> = Vec::new();
     for line in lines.iter_mut() {
         let Some(c) = static_re.captures(line) else { continue };

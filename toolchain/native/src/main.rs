@@ -91,6 +91,11 @@ fn encode(words: &[u32]) -> Value {
     }
 }
 
+/// Milliseconds since `t0`, rounded to microseconds (only reported when a request asks).
+fn ms(t0: std::time::Instant) -> f64 {
+    (t0.elapsed().as_secs_f64() * 1e6).round() / 1e3
+}
+
 fn op_glsl_to_spirv(req: &Obj) -> Result<Obj, String> {
     let source = field_str(req, "source")?;
     let stage = stage_field(req)?;
@@ -139,6 +144,7 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
         }
     }
     let mut o = Obj::new();
+    let t_start = std::time::Instant::now();
     let parsed = match panics::guard(|| translate::parse_spirv(&words, stage)) {
         Ok(r) => r,
         Err(p) => Err(format!("naga panicked: {p}")),
@@ -174,13 +180,17 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
         }
     };
     let mut ok = !reflection.is_null();
+    let mut timings = Obj::new();
+    timings.insert("parse_validate_reflect".into(), json!(ms(t_start)));
     let mut outputs = Obj::new();
     // Fixed order, whatever order the request listed them in.
     for t in translate::TARGETS {
         if !targets.iter().any(|x| x == t) {
             continue;
         }
+        let t0 = std::time::Instant::now();
         let r = translate::translate_target(&parsed, stage, t);
+        timings.insert(t.to_string(), json!(ms(t0)));
         let t_ok = r["ok"].as_bool().unwrap_or(false);
         let unsupported = !r["unsupported"].is_null();
         if !t_ok && !unsupported {
@@ -192,6 +202,9 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
     o.insert("log".into(), json!(log));
     o.insert("reflection".into(), reflection);
     o.insert("outputs".into(), Value::Object(outputs));
+    if opt_bool(req, "timing", false)? {
+        o.insert("timings_ms".into(), Value::Object(timings));
+    }
     Ok(o)
 }
 

@@ -93,3 +93,82 @@ pub fn words_from_bytes(bytes: &[u8]) -> Result<Vec<u32>, String> {
 pub fn bytes_from_words(words: &[u32]) -> Vec<u8> {
     words.iter().flat_map(|w| w.to_le_bytes()).collect()
 }
+
+/// glslang marks a `readonly buffer` block by decorating every *member* NonWritable, while
+/// naga's SPIR-V reader only looks at decorations on the variable and so reads such buffers
+/// as read_write (`RWByteAddressBuffer`, `var<storage, read_write>`, which WebGPU refuses in
+/// vertex shaders). This returns a copy of the module with `OpDecorate %var NonWritable` added
+/// to every variable whose block struct has all members NonWritable, or None if no variable
+/// needs it. Only naga's input is changed; the SPIR-V handed out is glslang's.
+pub fn propagate_nonwritable(words: &[u32]) -> Option<Vec<u32>> {
+    if words.len() < 5 || words[0] != 0x0723_0203 {
+        return None;
+    }
+    const NON_WRITABLE: u32 = 24;
+    let mut member_counts: HashMap<u32, usize> = HashMap::new(); // struct -> member count
+    let mut nonwritable_members: HashMap<u32, std::collections::BTreeSet<u32>> = HashMap::new();
+    let mut var_nonwritable: std::collections::HashSet<u32> = Default::default();
+    let mut pointers: HashMap<u32, u32> = HashMap::new(); // pointer type -> pointee
+    let mut vars: Vec<(u32, u32)> = Vec::new(); // (var, pointer type)
+    let mut last_decoration_end: Option<usize> = None;
+    let mut i = 5;
+    while i < words.len() {
+        let op = words[i] & 0xffff;
+        let len = (words[i] >> 16) as usize;
+        if len == 0 || i + len > words.len() {
+            return None;
+        }
+        let inst = &words[i..i + len];
+        match op {
+            // OpDecorate
+            71 => {
+                if len >= 3 && inst[2] == NON_WRITABLE {
+                    var_nonwritable.insert(inst[1]);
+                }
+                last_decoration_end = Some(i + len);
+            }
+            // OpMemberDecorate
+            72 => {
+                if len >= 4 && inst[3] == NON_WRITABLE {
+                    nonwritable_members.entry(inst[1]).or_default().insert(inst[2]);
+                }
+                last_decoration_end = Some(i + len);
+            }
+            // OpDecorationGroup / OpGroupDecorate / OpGroupMemberDecorate / OpDecorateId /
+            // OpDecorateString / OpMemberDecorateString
+            73 | 74 | 75 | 332 | 5632 | 5633 => last_decoration_end = Some(i + len),
+            // OpTypeStruct
+            30 => {
+                member_counts.insert(inst[1], len - 2);
+            }
+            // OpTypePointer (result, storage class, type)
+            32 if len >= 4 => {
+                pointers.insert(inst[1], inst[3]);
+            }
+            // OpVariable (result type, result, storage class): Uniform (2) or StorageBuffer (12)
+            59 if len >= 4 && (inst[3] == 2 || inst[3] == 12) => vars.push((inst[2], inst[1])),
+            _ => {}
+        }
+        i += len;
+    }
+    let at = last_decoration_end?;
+    let mut add: Vec<u32> = Vec::new();
+    for (var, ptr) in vars {
+        if var_nonwritable.contains(&var) {
+            continue;
+        }
+        let Some(st) = pointers.get(&ptr) else { continue };
+        let (Some(n), Some(nw)) = (member_counts.get(st), nonwritable_members.get(st)) else { continue };
+        if *n > 0 && nw.len() == *n {
+            add.extend_from_slice(&[(3 << 16) | 71, var, NON_WRITABLE]);
+        }
+    }
+    if add.is_empty() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(words.len() + add.len());
+    out.extend_from_slice(&words[..at]);
+    out.extend_from_slice(&add);
+    out.extend_from_slice(&words[at..]);
+    Some(out)
+}

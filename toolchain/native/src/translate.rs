@@ -61,7 +61,8 @@ fn find_entry(module: &Module, stage: Option<Stage>) -> Result<usize, String> {
 }
 
 pub fn parse_spirv(words: &[u32], stage: Option<Stage>) -> Result<Parsed, String> {
-    let bytes = spirv_info::bytes_from_words(words);
+    let patched = spirv_info::propagate_nonwritable(words);
+    let bytes = spirv_info::bytes_from_words(patched.as_deref().unwrap_or(words));
     let options = naga::front::spv::Options {
         adjust_coordinate_space: true,
         strict_capabilities: false,
@@ -329,6 +330,7 @@ pub fn hlsl_compile(
     formats: &BTreeMap<(u32, u32), String>,
     name: &str,
 ) -> HlslCompiled {
+    let t0 = std::time::Instant::now();
     let rw = match hlsl_fix::rewrite(text, entry, formats) {
         Ok(r) => r,
         Err(e) => {
@@ -342,7 +344,10 @@ pub fn hlsl_compile(
     if rw.no_storage_format {
         flags |= ffi::NO_STORAGE_FORMAT;
     }
+    let t1 = std::time::Instant::now();
     let c = ffi::compile(stage, &rw.text, name, entry, flags);
+    let t2 = std::time::Instant::now();
+    eprintln!("rewrite {:?} compile {:?}", t1 - t0, t2 - t1);
     let mut log = c.log;
     let mut ok = c.ok;
     if ok {
