@@ -1,17 +1,19 @@
 """The dawn-wgsl executor (harness/dawn/exec_dawn.mjs through exec_dawn.py), rendering for real.
 
-GLSL 450 fixtures in tests/fixtures/dawn/ are compiled with glslangValidator and the naga CLI
-(as the toolchain does) into a tmp dir; the FrameScripts are built here and the images are
+GLSL 450 fixtures in tests/fixtures/dawn/ are compiled with the project's own compiler
+(`toonflect compile`, in-process) into a tmp dir; the FrameScripts are built here and the images are
 checked against values computed from Vulkan's conventions (row 0 = top = Vulkan NDC y = -1,
 texture row 0 = v = 0, counter-clockwise = front as seen in the image).
 """
 from __future__ import annotations
 
+import atexit
 import importlib
 import json
+import os
 import shutil
-import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +21,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "harness"))
+sys.path.insert(0, str(ROOT / "toolchain"))
 
 from toonflect_harness import exec_dawn  # noqa: E402
 from toonflect_harness.result import ExecutorError, Result  # noqa: E402
@@ -28,22 +31,47 @@ W, H = 64, 48
 
 _ok, _why = exec_dawn.available()
 needs_dawn = pytest.mark.skipif(not _ok, reason=f"dawn-wgsl unavailable: {_why}")
-needs_tools = pytest.mark.skipif(not (shutil.which("glslangValidator") and shutil.which("naga")),
-                                 reason="glslangValidator and naga are needed to build the fixtures")
 
 
 # --- building FrameScripts ----------------------------------------------------------------------
 
-def compile_fixture(name: str, out: Path) -> dict:
-    """GLSL 450 -> SPIR-V (glslang) -> WGSL (naga): the module's FrameScript entry."""
-    src = FIXTURES / name
-    spv, wgsl = out / f"{name}.spv", out / f"{name}.wgsl"
-    subprocess.run(["glslangValidator", "-V", "--target-env", "vulkan1.1", str(src), "-o", str(spv)],
-                   check=True, capture_output=True)
-    subprocess.run(["naga", str(spv), str(wgsl)], check=True, capture_output=True)
-    stage = {"vert": "vertex", "frag": "fragment", "comp": "compute"}[name.rsplit(".", 1)[1]]
-    return {"stage": stage, "spirv": {"path": str(spv), "entry": "main"},
-            "wgsl": {"path": wgsl.name, "entry": "main"}}
+_CACHE: str | None = None
+SHADERS = "shaders"      # compiler output folder inside a FrameScript dir
+
+
+def compile_fixtures(names, d: Path) -> dict:
+    """One `toonflect compile` of tests/fixtures/dawn/<names> into d/shaders (SPIR-V, WGSL and
+    the manifest), with a compile cache private to this test process; the FrameScript
+    shader_modules entries, keyed by file name, from the manifest (WGSL paths relative to d)."""
+    global _CACHE
+    from toonflect import build as tbuild
+    if _CACHE is None:
+        _CACHE = tempfile.mkdtemp(prefix="toonflect-test-cache-")
+        atexit.register(shutil.rmtree, _CACHE, True)
+    out = d / SHADERS
+    saved = os.environ.get("TOONFLECT_CACHE_DIR")
+    os.environ["TOONFLECT_CACHE_DIR"] = _CACHE
+    try:
+        tbuild.compile_files([FIXTURES / n for n in names], out, ["spirv", "wgsl"], [FIXTURES], {})
+    finally:
+        if saved is None:
+            del os.environ["TOONFLECT_CACHE_DIR"]
+        else:
+            os.environ["TOONFLECT_CACHE_DIR"] = saved
+    shaders = json.loads((out / "manifest.json").read_text())["shaders"]
+    mods = {}
+    for n in names:
+        t = shaders[n]["targets"]
+        assert t["spirv"]["status"] == "ok" and t["wgsl"]["status"] == "ok", (n, t)
+        mods[n] = {"stage": shaders[n]["stage"],
+                   "spirv": {"path": str(out / t["spirv"]["path"]), "entry": t["spirv"]["entry_point"]},
+                   "wgsl": {"path": f"{SHADERS}/{t['wgsl']['path']}", "entry": t["wgsl"]["entry_point"]}}
+    return mods
+
+
+def compile_fixture(name: str, d: Path) -> dict:
+    """One module's FrameScript entry (see compile_fixtures)."""
+    return compile_fixtures([name], d)[name]
 
 
 def u8(*v: int) -> list[float]:
@@ -70,8 +98,7 @@ def build_scene(d: Path, *, frames: int = 2, mutate=None) -> Path:
     (full-screen, texelFetch ids, sampled colour and ramp, MAX blending). Returns the dir."""
     d.mkdir(parents=True, exist_ok=True)
     (d / "blobs").mkdir(exist_ok=True)
-    mods = {n: compile_fixture(n, d) for n in
-            ("mesh.vert", "mesh.frag", "fullscreen.vert", "composite.frag")}
+    mods = compile_fixtures(["mesh.vert", "mesh.frag", "fullscreen.vert", "composite.frag"], d)
     verts = (quad(-0.5, -0.5, 0.25, 1.0, 0.25, COLOR_B, 2, 1)
              + quad(-1.0, -1.0, 0.5, 0.5, 0.5, COLOR_A, 1, 0)
              # a triangle wound clockwise as seen (TL, TR, BL) in the bottom-right corner, id 3,
@@ -222,7 +249,6 @@ def test_device_strings_and_error_lines():
 
 
 @needs_dawn
-@needs_tools
 def test_scene_renders_exactly(tmp_path):
     d = build_scene(tmp_path / "scene")
     res = exec_dawn.execute(d)
@@ -240,7 +266,6 @@ def test_scene_renders_exactly(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_orientation_matches_vulkan(tmp_path):
     """Row 0 is the top (Vulkan NDC y = -1): quad A (top-left, id 1) is in the first rows; the
     ramp's data row 0 (v = 0) is sampled in the top rows; the clockwise triangle is culled."""
@@ -252,7 +277,6 @@ def test_orientation_matches_vulkan(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_timings_shape(tmp_path):
     res = exec_dawn.execute(build_scene(tmp_path / "s"), validation=True)
     t = res.timings
@@ -280,7 +304,6 @@ def _raises(tmp_path, mutate, *patterns):
 
 
 @needs_dawn
-@needs_tools
 def test_unknown_resource_is_named(tmp_path):
     def m(s, d):
         s["frames"][0]["passes"][1]["draws"][0]["bindings"][0]["resource"] = "no_such_ids"
@@ -288,15 +311,13 @@ def test_unknown_resource_is_named(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_bad_wgsl_names_the_module(tmp_path):
     def m(s, d):
-        (d / "composite.frag.wgsl").write_text("fn main( {")
+        (d / SHADERS / "wgsl" / "composite.frag.wgsl").write_text("fn main( {")
     _raises(tmp_path, m, "composite.frag")
 
 
 @needs_dawn
-@needs_tools
 def test_missing_blob_is_named(tmp_path):
     def m(s, d):
         s["textures"]["ramp"]["data"] = "blobs/nope.bin"
@@ -304,7 +325,6 @@ def test_missing_blob_is_named(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_binding_kind_mismatch_is_named(tmp_path):
     def m(s, d):
         s["frames"][0]["passes"][1]["draws"][0]["bindings"][3] = {
@@ -313,12 +333,11 @@ def test_binding_kind_mismatch_is_named(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_declared_but_unbound_resource_stays_out_of_the_layout(tmp_path):
     """naga keeps declarations the entry point never uses (a shared header's resources): one
     that no draw binds is left out of the bind group layout, as exec_vulkan leaves it out."""
     def m(s, d):
-        w = d / "composite.frag.wgsl"
+        w = d / SHADERS / "wgsl" / "composite.frag.wgsl"
         w.write_text("@group(1) @binding(7)\nvar t_unused: texture_2d<f32>;\n"
                      "@group(2) @binding(0)\nvar<uniform> u_unused: vec4<f32>;\n" + w.read_text())
     res = exec_dawn.execute(build_scene(tmp_path / "s", frames=1, mutate=m))
@@ -326,7 +345,6 @@ def test_declared_but_unbound_resource_stays_out_of_the_layout(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_used_but_unbound_resource_is_named(tmp_path):
     def m(s, d):
         del s["frames"][0]["passes"][1]["draws"][0]["bindings"][3]      # the sampler
@@ -334,7 +352,6 @@ def test_used_but_unbound_resource_is_named(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_compat_mode_refuses_per_target_blend(tmp_path):
     """Compatibility mode: every colour target must have the same blend state (and write mask),
     so blending only the rgba8 target of an rgba8 + rg32uint MRT pipeline is refused."""
@@ -346,7 +363,6 @@ def test_compat_mode_refuses_per_target_blend(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_compat_mode_refuses_per_target_write_mask(tmp_path):
     def m(s, d):
         s["pipelines"]["mesh"]["color"][0]["write_mask"] = "rgb"
@@ -354,7 +370,6 @@ def test_compat_mode_refuses_per_target_write_mask(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_vertex_and_index_buffers_rewritten_per_frame(tmp_path):
     """Frame 1 moves quad B through new vertex data (and a new index buffer) instead of the
     UBO offset: the same image as the UBO-driven frame 1."""
@@ -378,7 +393,6 @@ def test_vertex_and_index_buffers_rewritten_per_frame(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_linear_repeat_sampler(tmp_path):
     """A linear sampler gets a "filtering" layout; sampling the colour target at texel centres
     gives the texel exactly, so only the (ramp) background changes."""
@@ -392,7 +406,6 @@ def test_linear_repeat_sampler(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_add_blend(tmp_path):
     def m(s, d):
         s["pipelines"]["composite"]["color"][0]["blend"] = {
@@ -405,7 +418,6 @@ def test_add_blend(tmp_path):
 
 
 @needs_dawn
-@needs_tools
 def test_compat_flat_takes_the_last_vertex(tmp_path):
     """Compatibility mode has no `@interpolate(flat, first)`: exec_dawn.mjs rewrites naga's
     `@interpolate(flat)` to `flat, either`, and GLES then takes the last vertex of a triangle
@@ -433,7 +445,6 @@ def _other_executor(name: str):
 
 
 @needs_dawn
-@needs_tools
 @pytest.mark.parametrize("other", ["exec_vulkan", "exec_wgpu"])
 def test_same_as_other_runtime_when_there(tmp_path, other):
     """Optional cross-check: exec_vulkan (glslang's SPIR-V on Vulkan, the reference) and
@@ -450,7 +461,6 @@ def test_same_as_other_runtime_when_there(tmp_path, other):
 
 
 @needs_dawn
-@needs_tools
 def test_compute_pass_storage_texture_and_buffer(tmp_path):
     """The compute extension exec_vulkan also runs: a "kind": "compute" pass whose dispatch
     writes a storage texture (the frame's output) from a storage buffer."""

@@ -25,9 +25,6 @@ GLSL = ["glsl300es", "glsl310es"]
 
 @pytest.fixture(scope="module")
 def script(tmp_path_factory):
-    missing = scene.tools_missing()
-    if missing:
-        pytest.skip(missing)
     ok, why = exec_gles.available()
     if not ok:
         pytest.skip(why)

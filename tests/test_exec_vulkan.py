@@ -494,6 +494,9 @@ def broken(tmp_path, spirv, edit):
      + [f["passes"][0]["draws"][0]["bindings"][0].update(kind="storage_buffer")
         for f in s["frames"]],
      r"uses set 0 binding 0 as uniform_buffer; the draw binds it as storage_buffer"),
+    (lambda s: s["pipelines"]["quads"]["vertex_layout"]["attributes"][1].update(location=2),
+     r"pipeline 'quads': vertex shader 'quad.vert' reads location\(s\) \[1\], the vertex "
+     r"layout provides \[0, 2\]"),
     # out-of-bounds index / vertex fetches are refused, not left to the driver
     (lambda s: s["frames"][0]["passes"][0]["draws"][0].update(count=15),
      r"draw 0: 15 indices, index buffer 'idx' holds 12"),
@@ -531,6 +534,8 @@ def test_error_after_device_creation_still_runs_again(tmp_path, spirv):
 def test_spirv_reader_finds_statically_used_resources(spirv):
     module = exec_vulkan._Spirv(Path(spirv["reflect.frag"]).read_bytes())
     assert list(module.entry_points) == [(4, "main")]
+    assert exec_vulkan._Spirv(Path(spirv["quad.vert"]).read_bytes()).input_locations == {
+        (0, "main"): [0, 1]}                    # gl_VertexIndex-style builtins are not listed
     assert module.used_resources("fragment", "main") == {(0, 3): "texture",
                                                          (1, 0): "storage_buffer"}
 

@@ -25,9 +25,6 @@ from toonflect_harness.result import ExecutorError, Result  # noqa: E402
 
 @pytest.fixture(scope="module")
 def script(tmp_path_factory):
-    missing = scene.tools_missing()
-    if missing:
-        pytest.skip(missing)
     ok, why = exec_wgpu.available()
     if not ok:
         pytest.skip(why)

@@ -267,6 +267,9 @@ def test_reflection_matches_spirv_cross(tmp_path, compiled, translated):
             assert [m["name"] for m in mine["members"]] == [m["name"] for m in members], key
             assert [m["offset"] for m in mine["members"]] == [m["offset"] for m in members], key
             assert mine["type_name"] == b["name"]   # spirv-cross names blocks by type
+            assert mine["declared_size"] == b["block_size"], key
+            if b.get("readonly"):
+                assert mine["access"] == "read", key
         for pc in cross.get("push_constants", []):
             members = cross["types"][pc["type"]]["members"]
             assert [m["offset"] for m in refl["push_constants"]["members"]] == [m["offset"] for m in members]
@@ -335,6 +338,25 @@ def test_hlsl_sampler_heap_bindings(translated):
     assert translated["frag"]["outputs"]["hlsl"]["entry_point"] == "main"
 
 
+def test_hlsl_bindings_match_text(translated):
+    """Every reported register is the one naga wrote (naga omits `, space0`)."""
+    import re
+    for key in SHADERS:
+        h = translated[key]["outputs"]["hlsl"]
+        decls = {}
+        for m in re.finditer(r"(\w+)(?:\[\d+\])?\s*:\s*register\((\w)(\d+)(?:,\s*space(\d+))?\)", h["text"]):
+            decls[m.group(1)] = (m.group(2) + m.group(3), int(m.group(4) or 0))
+        for r in h["bindings"]["resources"]:
+            assert decls[r["name"]] == (r["register"], r["space"]), (key, r)
+        for a in h["bindings"]["sampler_index_arrays"]:
+            assert decls[a["name"]] == (a["register"], a["space"]), (key, a)
+        if h["bindings"]["sampler_heap"]:
+            assert decls["nagaSamplerHeap"] == ("s0", 250)
+        pc = h["bindings"]["push_constants"]
+        if pc:
+            assert decls[pc["name"]] == (pc["register"], pc["space"])
+
+
 def test_glsl_es_bindings(translated):
     b = translated["frag"]["outputs"]["glsl300es"]["bindings"]
     assert b["uniform_blocks"] == [{"name": "Frame_block_0Fragment", "set": 0, "binding": 0, "variable": "frame"}]
@@ -347,6 +369,11 @@ def test_glsl_es_bindings(translated):
     assert [a["name"] for a in vb["attributes"]] == ["_p2vs_location0", "_p2vs_location1", "_p2vs_location2"]
     cb = translated["comp"]["outputs"]["glsl310es"]["bindings"]
     assert cb["storage_blocks"][0]["set"] == 0 and cb["storage_blocks"][0]["binding"] == 0
+    assert cb["storage_blocks"][0]["gl_binding"] == 0
+    more = translated["comp_more"]["outputs"]["glsl310es"]
+    assert [(i["image"], i["gl_binding"]) for i in more["bindings"]["images"]] == [([0, 0], 0), ([0, 2], 1), ([1, 0], 2)]
+    assert "layout(binding = 2,r32ui) writeonly uniform highp uimage2D _group_1_binding_0_cs;" in more["text"]
+    assert "binding" not in translated["frag"]["outputs"]["glsl310es"]["text"].replace("_binding_", "")
     pc = translated["frag_more"]["outputs"]["glsl310es"]["bindings"]
     assert pc["push_constant"] is not None and len(pc["push_constant_items"]) == 3
 

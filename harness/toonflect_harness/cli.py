@@ -57,14 +57,16 @@ def register(cli):
     @click.option("--out", type=click.Path(path_type=Path), required=True)
     @click.option("--no-skip", is_flag=True, help="Run every pass and draw, even those the image does not need.")
     @click.option("--validation", is_flag=True, help="Enable API validation (Vulkan layers, GL debug output).")
+    @click.option("--device", default=None, metavar="NAME",
+                  help="Device/adapter name substring for the runtimes (default: lavapipe / llvmpipe).")
     @_scene_errors
-    def render(scenes, runtime_specs, out, no_skip, validation):
+    def render(scenes, runtime_specs, out, no_skip, validation, device):
         """Render scenes to DIR/<scene>/<runtime>/<frame>.png with per-pass timings."""
         from .render import render_scene
         failed = False
         for spec in _scenes(scenes):
             run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
-                               log=lambda m: click.echo(m, err=True))
+                               log=lambda m: click.echo(m, err=True), device=device)
             sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
             click.echo(f"{run.scene}: {len(run.images)} runtimes rendered, {sk} passes/draws skipped "
                        f"(see {Path(out) / run.scene / 'plan.json'})")
@@ -76,18 +78,25 @@ def register(cli):
     @click.option("--runtime", "runtime_specs", multiple=True, metavar="R")
     @click.option("--bless", is_flag=True, help="Write the rendered images as the new goldens.")
     @click.option("--validation/--no-validation", default=False, help="Enable API validation.")
+    @click.option("--no-skip", is_flag=True, help="Render with every pass and draw.")
+    @click.option("--golden-dir", type=click.Path(path_type=Path), default=None, help="Goldens (default: tests/golden).")
+    @click.option("--report", "report_dir", type=click.Path(path_type=Path), default=None,
+                  help="Report folder (default: build/report).")
     @_scene_errors
-    def verify(scenes, runtime_specs, bless, validation):
+    def verify(scenes, runtime_specs, bless, validation, no_skip, golden_dir, report_dir):
         """Render, compare with the reference runtime and the goldens, write build/report/index.html."""
         from .render import verify as run_verify
-        from toonflect.paths import BUILD
+        from toonflect.paths import BUILD, GOLDEN
+        report_dir = report_dir or BUILD / "report"
         ok, checks = run_verify(_scenes(scenes), _runtimes(runtime_specs), bless=bless, validation=validation,
+                                skip=not no_skip, golden_dir=golden_dir or GOLDEN, report_dir=report_dir,
+                                out=report_dir.parent / (report_dir.name + "-render"),
                                 log=lambda m: click.echo(m, err=True))
         bad = [c for c in checks if c.failures]
         for c in bad:
             where = f"{c.scene} / {c.runtime}" + (f" / frame {c.frame:03d}" if c.frame >= 0 else "")
             click.echo(f"FAIL {where} vs {c.against}: {'; '.join(c.failures)}", err=True)
-        click.echo(f"{len(checks) - len(bad)}/{len(checks)} comparisons within thresholds; report: {BUILD / 'report' / 'index.html'}")
+        click.echo(f"{len(checks) - len(bad)}/{len(checks)} comparisons within thresholds; report: {report_dir / 'index.html'}")
         if bless:
             click.echo("goldens written under tests/golden/")
         sys.exit(0 if ok else 1)

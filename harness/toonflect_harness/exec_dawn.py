@@ -79,9 +79,14 @@ def _error_line(stderr: str, returncode: int) -> str:
             "(TOONFLECT_DAWN_TRACE=1 shows the step it reached)")
 
 
+# Device set-up notices that say nothing about the script (Dawn lowers a limit it was asked
+# for in full, because exec_dawn.mjs requests all of the adapter's limits).
+_SETUP_NOTICES = ("artificially reduced",)
+
+
 def _dawn_warnings(stderr: str) -> list[str]:
     return [f"dawn: {line.strip()}" for line in stderr.splitlines()
-            if line.strip().startswith("Warning:")]
+            if line.strip().startswith("Warning:") and not any(n in line for n in _SETUP_NOTICES)]
 
 
 @functools.lru_cache(maxsize=None)

@@ -44,9 +44,10 @@ Contract
 
 Descriptor set layouts come from the script: a pipeline's layout is the union of the bindings
 of every draw or dispatch that uses it, with empty layouts for unused set numbers below the
-highest one. The SPIR-V is read only to check the script against it (entry points, and that
-every draw binds each resource its shaders statically use, with the right kind), because
-lavapipe crashes instead of failing on such mismatches. Synchronisation is a small state tracker: each texture and buffer
+highest one. The SPIR-V is read only to check the script against it: the entry points exist,
+every draw or dispatch binds each resource its shaders statically use (with the right kind),
+and the vertex layout provides every vertex shader input. Lavapipe segfaults on the first two
+mismatches and silently reads zeros on the third; WebGPU refuses all three. Synchronisation is a small state tracker: each texture and buffer
 remembers its layout and its accesses since the last barrier, and a barrier is recorded before
 a pass (or dispatch) whenever a layout changes or a write is involved.
 """
@@ -521,6 +522,14 @@ class _Script:
         if (SPIRV_EXECUTION_MODELS[stage], entry) not in module.entry_points:
             have = ", ".join(f"{n!r}" for _, n in module.entry_points) or "none"
             raise ExecutorError(f"{where}: no {stage} entry point {entry!r} (has {have})")
+        if stage == "vertex":          # WebGPU refuses a layout that misses a shader input too
+            reads = module.input_locations[(SPIRV_EXECUTION_MODELS[stage], entry)]
+            layout = pipe.desc.get("vertex_layout")
+            given = {a["location"] for a in layout["attributes"]} if layout else set()
+            if set(reads) - given:
+                raise ExecutorError(f"pipeline {pipe.name!r}: vertex shader {key!r} reads "
+                                    f"location(s) {sorted(set(reads) - given)}, the vertex "
+                                    f"layout provides {sorted(given) or 'none'}")
         for binding, kind in module.used_resources(stage, entry).items():
             if binding is None:
                 raise ExecutorError(f"{where}: uses push constants, which FrameScripts do not "
@@ -580,6 +589,7 @@ class _Spirv:
             raise ValueError("not a little-endian SPIR-V binary")
         words = struct.unpack(f"<{len(code) // 4}I", code)
         self.entry_points = {}            # (execution model, name) -> function id
+        interfaces = {}                   # (execution model, name) -> interface variable ids
         decorations: dict = {}            # id -> {decoration: literal}
         types: dict = {}                  # type id -> instruction words
         variables: dict = {}              # global variable id -> (pointer type id, class)
@@ -593,7 +603,10 @@ class _Spirv:
             w = words[i:i + count]
             if op == 15:                                           # OpEntryPoint
                 raw = struct.pack(f"<{count - 3}I", *w[3:])
-                self.entry_points[(w[1], raw.split(b"\0", 1)[0].decode())] = w[2]
+                name_bytes = raw.index(b"\0")
+                key = (w[1], raw[:name_bytes].decode())
+                self.entry_points[key] = w[2]
+                interfaces[key] = w[3 + name_bytes // 4 + 1:]
             elif op == 71 and count >= 3:                          # OpDecorate
                 decorations.setdefault(w[1], {})[w[2]] = w[3] if count > 3 else None
             elif op in (25, 26, 27, 28, 29, 30, 32):               # image .. struct, pointer
@@ -614,6 +627,10 @@ class _Spirv:
                         uses[function].add(w[k])
             i += count
         self._calls, self._uses = calls, uses
+        self.input_locations = {           # entry point -> Location of every non-builtin input
+            key: sorted(decorations[v][30] for v in ids
+                        if variables.get(v, (0, None))[1] == 1 and 30 in decorations.get(v, {}))
+            for key, ids in interfaces.items()}
         self.resources = {}                # variable id -> ((set, binding), kind)
         for var, (ptr, storage) in variables.items():
             deco = decorations.get(var, {})

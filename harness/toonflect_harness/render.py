@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from toonflect.cache import Cache
-from toonflect.paths import BUILD, GOLDEN, TARGETS, cache_dir
+from toonflect.paths import BUILD, GOLDEN, TARGETS, cache_dir, display
 
 from . import compare as cmp
 from . import planner, runtimes
@@ -38,7 +38,8 @@ class SceneRun:
 
 
 def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
-                 validation: bool = False, pack: Path = TARGETS, pool=None, log=print) -> SceneRun:
+                 validation: bool = False, pack: Path = TARGETS, pool=None, log=print,
+                 device: str | None = None) -> SceneRun:
     scene = resolve_scene(spec)
     plan = planner.decide(scene, skip=skip)
     emitted = planner.emit(plan, planner.Manifest(pack))
@@ -59,7 +60,7 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
             t0 = time.perf_counter()
             prepared = runtimes.prepare(rt, emitted.script, script_dir, sdir / f"_script.{name}", pool, cache)
             t1 = time.perf_counter()
-            res = rt.module().execute(prepared, validation=validation, **rt.kwargs)
+            res = rt.module().execute(prepared, validation=validation, device=device, **rt.kwargs)
         except (ExecutorError, RuntimeError, OSError) as e:
             run.errors[name] = str(e).splitlines()[0] if str(e) else type(e).__name__
             log(f"  {scene.name} / {name}: FAILED: {run.errors[name]}")
@@ -131,7 +132,7 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
                                          "actual": f"img/{tag}.actual.png", "difference": f"img/{tag}.vs-reference.png"}))
                 if not gpath.exists():
                     checks.append(Check(run.scene, rt, i, "golden", None, [
-                        f"no golden {gpath.relative_to(golden_dir.parent.parent) if golden_dir.is_relative_to(golden_dir.parent.parent) else gpath}; "
+                        f"no golden {display(gpath)}; "
                         f"bless it with `toonflect verify --scene {run.scene} --runtime {rt} --bless`"]))
                     continue
                 gold = cmp.read_png(gpath)

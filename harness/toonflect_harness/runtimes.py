@@ -94,7 +94,7 @@ def _roundtrip(rt: Runtime, todo, s, out_dir: Path, pool, cache) -> None:
         req = {"op": rt.roundtrip, "source": text, "stage": _native_stage(mod["stage"])}
         if rt.roundtrip == "hlsl_to_spirv":
             req.update(entry=entry["entry"], invert_y=True)
-        ck = key_of({"req": req, "tools": native.versions()})
+        ck = key_of({"req": req, "tools": native.versions(), "native_build": native.build_id()})
         keys.append(ck)
         reqs.append(req)
     results = [cache.get(k) if cache else None for k in keys]

@@ -60,6 +60,8 @@ class Compiler:
         self._pool = None
         try:
             self.versions = native.versions()
+            # cache keys also cover the exact native binary; the manifest records only versions
+            self.key_tools = dict(self.versions, native_build=native.build_id())
         except native.NativeError as e:
             raise UsageError(str(e)) from None
         self.tint = shutil.which("tint")
@@ -101,7 +103,7 @@ class Compiler:
         keys, todo = {}, {}
         for r in results:
             k = key_of({"op": "glsl_to_spirv+validate", "text": r.flat.text, "stage": r.unit.stage,
-                        "target_env": "vulkan1.1", "tools": self.versions})
+                        "target_env": "vulkan1.1", "tools": self.key_tools})
             keys[id(r)] = k
             if k not in todo and self.cache.get(k) is None:
                 todo[k] = r
@@ -139,7 +141,7 @@ class Compiler:
                 r.errors.extend(diags or [Diagnostic(name, None, None, entry["log"].strip() or "glslang failed")])
 
     def _translate(self, results: list[StageResult], targets: list[str]) -> None:
-        versions = self.versions
+        versions = self.key_tools
         plan = []      # (result, spirv_sha, missing targets, keys)
         for r in results:
             sha = hashlib.sha256(r.spirv).hexdigest()

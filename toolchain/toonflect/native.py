@@ -294,3 +294,23 @@ class NativePool:
                 self.close()
         except Exception:
             pass
+
+
+def build_id() -> str:
+    """SHA-256 of the toonflect-native binary: part of every cache key, so that rebuilding
+    the native tool (a fixed rewrite, a new naga patch) invalidates what it produced even when
+    its version string is unchanged. Not written to manifests (it differs between machines).
+    Hashed once per binary file (path, size, mtime), remembered in the cache."""
+    import hashlib
+    import os
+    from .cache import Cache
+    from .paths import cache_dir
+    exe = _checked_binary()
+    st = os.stat(exe)
+    cache = Cache(cache_dir())
+    key = "native-build-" + hashlib.sha256(f"{exe}|{st.st_size}|{st.st_mtime_ns}".encode()).hexdigest()
+    got = cache.get(key)
+    if got is None:
+        got = hashlib.sha256(Path(exe).read_bytes()).hexdigest()
+        cache.put(key, got)
+    return got

@@ -19,23 +19,40 @@ pub const SAMPLER_INDEX_ARRAY_SPACE: u8 = 252;
 pub const IMMEDIATES_REGISTER: u32 = 0;
 pub const IMMEDIATES_SPACE: u8 = 254;
 
-/// The fixed patterns of this module, compiled once per process.
+const REGISTER: usize = 0;
+const HEAP_DECL: usize = 1;
+const INDEX_ARRAY_DECL: usize = 2;
+const HEAP_SAMPLER: usize = 3;
+const REGISTER_SUFFIX: usize = 4;
+const RW_TEXTURE: usize = 5;
+const ZERO_ARRAY: usize = 6;
+const FN_START: usize = 7;
+const DIGITS: usize = 8;
+const FN_NAME: usize = 9;
+const STATIC_INIT: usize = 10;
+const CALL: usize = 11;
+const LOC_SEMANTIC: usize = 12;
+const LOC_PARAM: usize = 13;
+
+/// The fixed patterns of this module (indexed by the constants above), compiled once per process.
 fn re(i: usize) -> &'static Regex {
     static ALL: std::sync::OnceLock<Vec<Regex>> = std::sync::OnceLock::new();
     &ALL.get_or_init(|| {
         [
-        r"register\(\s*([a-z])(\d+)\s*(?:,\s*space(\d+)\s*)?\)",
-        r"^(SamplerState|SamplerComparisonState)\s+(nagaSamplerHeap|nagaComparisonSamplerHeap)\[\d+\]\s*:\s*register\(.*\);\s*$",
-        r"^StructuredBuffer<uint>\s+(nagaGroup(\d+)SamplerIndexArray\w*)\s*:\s*(register\(.*\));\s*$",
-        r"^static const (SamplerState|SamplerComparisonState)\s+(\w+)\s*=\s*(nagaSamplerHeap|nagaComparisonSamplerHeap)\[(\w+)\[(\d+)\]\];\s*$",
-        r"\s*:\s*register\([^)]*\)",
-        r"^(globallycoherent\s+)?RW(Texture[0-9A-Za-z]+)<([^>]*)>\s+(\w+)\s*:\s*(register\(.*\));\s*$",
-        r"\((\w+)((?:\[\d+\])+)\)0\b",
-        r"^[A-Za-z_][\w<>, ]*\s\w+\([^;]*\)\s*\{?\s*$",
-        r"\d+",
-        r"^[A-Za-z_][\w<>, ]*\s(\w+)\([^;]*\)\s*\{?\s*$",
-        r"^static\s+(const\s+)?([\w<>, ]+?)\s+(\w+)((?:\[\d+\])*)\s*=\s*(.+);\s*$",
-        r"\b(\w+)\s*\(",
+            r"register\(\s*([a-z])(\d+)\s*(?:,\s*space(\d+)\s*)?\)",
+            r"^(SamplerState|SamplerComparisonState)\s+(nagaSamplerHeap|nagaComparisonSamplerHeap)\[\d+\]\s*:\s*register\(.*\);\s*$",
+            r"^StructuredBuffer<uint>\s+(nagaGroup(\d+)SamplerIndexArray\w*)\s*:\s*(register\(.*\));\s*$",
+            r"^static const (SamplerState|SamplerComparisonState)\s+(\w+)\s*=\s*(nagaSamplerHeap|nagaComparisonSamplerHeap)\[(\w+)\[(\d+)\]\];\s*$",
+            r"\s*:\s*register\([^)]*\)",
+            r"^(globallycoherent\s+)?RW(Texture[0-9A-Za-z]+)<([^>]*)>\s+(\w+)\s*:\s*(register\(.*\));\s*$",
+            r"\((\w+)((?:\[\d+\])+)\)0\b",
+            r"^[A-Za-z_][\w<>, ]*\s\w+\([^;]*\)\s*\{?\s*$",
+            r"\d+",
+            r"^[A-Za-z_][\w<>, ]*\s(\w+)\([^;]*\)\s*\{?\s*$",
+            r"^static\s+(const\s+)?([\w<>, ]+?)\s+(\w+)((?:\[\d+\])*)\s*=\s*(.+);\s*$",
+            r"\b(\w+)\s*\(",
+            r"^(\s+)(\S.*\S)\s*:\s*LOC(\d+)\s*;\s*$",
+            r"([(,]\s*)([^(),:\[\]]+?)\s*:\s*LOC(\d+)",
         ]
         .iter()
         .map(|p| Regex::new(p).expect("static regex"))
@@ -52,7 +69,7 @@ pub struct Rewritten {
 
 /// Parses `register(x<N>[, space<M>])` into (class, N, M).
 fn parse_register(s: &str) -> Option<(char, u32, u32)> {
-    let re = re(0);
+    let re = re(REGISTER);
     let c = re.captures(s)?;
     let class = c[1].chars().next()?;
     let reg = c[2].parse().ok()?;
@@ -84,9 +101,9 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     let mut no_storage_format = false;
 
     // 1. Sampler heap -> plain sampler declarations at register(s<binding>, space<set>).
-    let heap_re = re(1);
-    let index_re = re(2);
-    let sampler_re = re(3);
+    let heap_re = re(HEAP_DECL);
+    let index_re = re(INDEX_ARRAY_DECL);
+    let sampler_re = re(HEAP_SAMPLER);
     let mut index_groups: HashMap<String, u32> = HashMap::new();
     let mut changed = false;
     for line in lines.iter_mut() {
@@ -113,10 +130,11 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
             changed = true;
         }
     }
-    if lines.iter().any(|l| l.contains("nagaSamplerHeap[") || l.contains("nagaComparisonSamplerHeap[")) {
-        if lines.iter().any(|l| !l.starts_with("//") && (l.contains("nagaSamplerHeap[") || l.contains("nagaComparisonSamplerHeap["))) {
-            return Err("sampler binding arrays (indexed sampler heap access) are not supported by the glslang HLSL round trip".into());
-        }
+    if lines
+        .iter()
+        .any(|l| !l.starts_with("//") && (l.contains("nagaSamplerHeap[") || l.contains("nagaComparisonSamplerHeap[")))
+    {
+        return Err("sampler binding arrays (indexed sampler heap access) are not supported by the glslang HLSL round trip".into());
     }
     if changed {
         rewrites.push("sampler_heap".into());
@@ -129,7 +147,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         if (line.starts_with("ConstantBuffer<") || line.starts_with("cbuffer "))
             && line.contains(&format!("register(b{IMMEDIATES_REGISTER}, {imm})"))
         {
-            let re = re(4);
+            let re = re(REGISTER_SUFFIX);
             *line = format!("[[vk::push_constant]] {}", re.replace(line, ""));
             changed = true;
         }
@@ -139,7 +157,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     }
 
     // 3. Storage image formats.
-    let rw_re = re(5);
+    let rw_re = re(RW_TEXTURE);
     let mut changed = false;
     for line in lines.iter_mut() {
         if let Some(c) = rw_re.captures(line) {
@@ -169,10 +187,10 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     // 4. Zero-valued arrays `(T[N])0` with N > 1: glslang 12 reads the cast as an array
     //    constructor ("array constructor needs one argument per array element"). Replace them
     //    with calls to generated helpers that fill the array in a loop.
-    let zero_re = re(6);
+    let zero_re = re(ZERO_ARRAY);
     let mut helpers: Vec<(usize, String)> = Vec::new(); // (insert before line, code)
     let mut made: HashSet<String> = HashSet::new();
-    let fn_start_re = re(7);
+    let fn_start_re = re(FN_START);
     for i in 0..lines.len() {
         if !zero_re.is_match(&lines[i]) {
             continue;
@@ -180,7 +198,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         let caps: Vec<(String, Vec<u32>)> = zero_re
             .captures_iter(&lines[i])
             .map(|c| {
-                let dims = re(8).find_iter(&c[2]).map(|m| m.as_str().parse().unwrap_or(1)).collect();
+                let dims = re(DIGITS).find_iter(&c[2]).map(|m| m.as_str().parse().unwrap_or(1)).collect();
                 (c[1].to_string(), dims)
             })
             .collect();
@@ -223,7 +241,7 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
         }
         let replaced = zero_re
             .replace_all(&lines[i], |c: &regex::Captures| {
-                let dims: Vec<String> = re(8).find_iter(&c[2]).map(|m| m.as_str().to_string()).collect();
+                let dims: Vec<String> = re(DIGITS).find_iter(&c[2]).map(|m| m.as_str().to_string()).collect();
                 if dims.len() == 1 && dims[0] == "1" {
                     c[0].to_string()
                 } else {
@@ -251,13 +269,13 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
     // 5. `static` globals initialised by a call to a function of the file (glslang 12 reports
     //    "Recursion detected" for ZeroValue*/Construct* helpers called from global
     //    initialisers): declare them without initialiser and assign at the top of the entry point.
-    let fn_re = re(9);
+    let fn_re = re(FN_NAME);
     let functions: HashSet<String> = lines
         .iter()
         .filter_map(|l| fn_re.captures(l).map(|c| c[1].to_string()))
         .collect();
-    let static_re = re(10);
-    let call_re = re(11);
+    let static_re = re(STATIC_INIT);
+    let call_re = re(CALL);
     let mut moved: Vec<String> = Vec::new();
     for line in lines.iter_mut() {
         let Some(c) = static_re.captures(line) else { continue };
@@ -283,6 +301,29 @@ pub fn rewrite(hlsl: &str, entry: &str, formats: &BTreeMap<(u32, u32), String>) 
             lines.insert(brace + 1 + k, m);
         }
         rewrites.push("static_call_init".into());
+    }
+
+    // 6. Interface locations: naga names stage inputs/outputs `: LOC<n>` after their SPIR-V
+    //    location; glslang 12 ignores those semantics and numbers the members in declaration
+    //    order, so a vertex stage reading locations 0 and 2 would expect 0 and 1. Pin each
+    //    member to its location with `[[vk::location(n)]]`.
+    let loc_re = re(LOC_SEMANTIC);
+    let mut changed = false;
+    let param_re = re(LOC_PARAM);
+    for line in lines.iter_mut() {
+        if let Some(c) = loc_re.captures(line) {
+            // a struct member (entry point input/output structs)
+            *line = format!("{}[[vk::location({})]] {} : LOC{};", &c[1], &c[3], &c[2], &c[3]);
+            changed = true;
+        } else if line.contains(": LOC") && line.contains('(') {
+            // entry point parameters: `main(float3 in_position : LOC0, float2 in_uv : LOC2)`
+            let new = param_re.replace_all(line, "$1[[vk::location($3)]] $2 : LOC$3").into_owned();
+            changed |= new != *line;
+            *line = new;
+        }
+    }
+    if changed {
+        rewrites.push("interface_location".into());
     }
 
     let mut text = lines.join("\n");

@@ -327,11 +327,15 @@ fn handle_value(req: &Value, depth: u32) -> Value {
         return error_response(Value::Null, "request must be a JSON object".into());
     };
     let id = req.get("id").cloned().unwrap_or(Value::Null);
+    let t0 = std::time::Instant::now();
     match panics::guard(|| dispatch(req, depth)) {
         Ok(Ok(body)) => {
             let mut o = Obj::new();
             o.insert("id".into(), id);
             o.extend(body);
+            if req.get("timing") == Some(&Value::Bool(true)) {
+                o.insert("time_ms".into(), json!(ms(t0)));
+            }
             Value::Object(o)
         }
         Ok(Err(e)) => error_response(id, e),

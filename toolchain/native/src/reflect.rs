@@ -86,8 +86,17 @@ fn block(module: &Module, layouter: &Layouter, ty: Handle<Type>, o: &mut Map<Str
     o.insert("type_name".into(), json!(t.name));
     match t.inner {
         TypeInner::Struct { span, .. } => {
+            let members = struct_members(module, layouter, ty);
+            // End of the last member (SPIR-V's view, what spirv-cross calls the block size;
+            // a runtime array counts as zero bytes).
+            let declared = members
+                .iter()
+                .map(|m| m["offset"].as_u64().unwrap_or(0) + m["size"].as_u64().unwrap_or(0))
+                .max()
+                .unwrap_or(0);
             o.insert("size".into(), json!(span));
-            o.insert("members".into(), Value::Array(struct_members(module, layouter, ty)));
+            o.insert("declared_size".into(), json!(declared));
+            o.insert("members".into(), Value::Array(members));
         }
         _ => {
             // A buffer whose type is not a struct (naga allows `var<uniform> x: vec4<f32>`).

@@ -84,7 +84,7 @@ pub fn scan(words: &[u32]) -> SpirvInfo {
 }
 
 pub fn words_from_bytes(bytes: &[u8]) -> Result<Vec<u32>, String> {
-    if bytes.len() % 4 != 0 {
+    if !bytes.len().is_multiple_of(4) {
         return Err(format!("SPIR-V byte length {} is not a multiple of 4", bytes.len()));
     }
     Ok(bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect())

@@ -129,7 +129,15 @@ fn wgsl_bindings(module: &Module) -> Value {
 pub fn to_wgsl(p: &Parsed) -> Value {
     let text = match wgsl::write_string(&p.module, &p.info, wgsl::WriterFlags::empty()) {
         Ok(t) => t,
-        Err(e) => return failure(format!("naga wgsl-out: {}", error_chain(&e))),
+        Err(e) => {
+            let msg = format!("naga wgsl-out: {}", error_chain(&e));
+            return match e {
+                wgsl::Error::Unsupported { .. } | wgsl::Error::UnsupportedRelationalFunction(_) => {
+                    target_result(false, Some(msg.clone()), String::new(), msg, &[], Value::Null)
+                }
+                _ => failure(msg),
+            };
+        }
     };
     let mut log = String::new();
     let ok = match naga::front::wgsl::parse_str(&text) {
@@ -244,7 +252,10 @@ pub fn hlsl_options(module: &Module) -> Result<hlsl::Options, String> {
 }
 
 fn hlsl_bindings(module: &Module, text: &str, entry: &str) -> Value {
-    let index_re = Regex::new(r"(?m)^StructuredBuffer<uint>\s+(\w+)\s*:\s*register\(t(\d+),\s*space(\d+)\);").unwrap();
+    static INDEX_RE: std::sync::OnceLock<Regex> = std::sync::OnceLock::new();
+    let index_re = INDEX_RE.get_or_init(|| {
+        Regex::new(r"(?m)^StructuredBuffer<uint>\s+(\w+)\s*:\s*register\(t(\d+),\s*space(\d+)\);").unwrap()
+    });
     let mut index_arrays: BTreeMap<u32, String> = BTreeMap::new(); // group -> name
     for c in index_re.captures_iter(text) {
         if c[3].parse::<u8>().ok() == Some(hlsl_fix::SAMPLER_INDEX_ARRAY_SPACE) {
@@ -330,7 +341,6 @@ pub fn hlsl_compile(
     formats: &BTreeMap<(u32, u32), String>,
     name: &str,
 ) -> HlslCompiled {
-    let t0 = std::time::Instant::now();
     let rw = match hlsl_fix::rewrite(text, entry, formats) {
         Ok(r) => r,
         Err(e) => {
@@ -344,10 +354,7 @@ pub fn hlsl_compile(
     if rw.no_storage_format {
         flags |= ffi::NO_STORAGE_FORMAT;
     }
-    let t1 = std::time::Instant::now();
     let c = ffi::compile(stage, &rw.text, name, entry, flags);
-    let t2 = std::time::Instant::now();
-    eprintln!("rewrite {:?} compile {:?}", t1 - t0, t2 - t1);
     let mut log = c.log;
     let mut ok = c.ok;
     if ok {
@@ -373,7 +380,19 @@ pub fn to_hlsl(p: &Parsed, stage: Stage) -> Value {
         let mut w = hlsl::Writer::new(&mut text, &options, &pipeline_options);
         match w.write(&p.module, &p.info, None) {
             Ok(r) => r,
-            Err(e) => return failure(format!("naga hlsl-out: {}", error_chain(&e))),
+            Err(e) => {
+                let msg = format!("naga hlsl-out: {}", error_chain(&e));
+                let unsupported = match &e {
+                    hlsl::Error::UnsupportedScalar(_) | hlsl::Error::ShaderModelTooLow(..) => true,
+                    hlsl::Error::Custom(m) | hlsl::Error::Unimplemented(m) => m.starts_with("Unsupported"),
+                    _ => false,
+                };
+                return if unsupported {
+                    target_result(false, Some(msg.clone()), String::new(), msg, &[], Value::Null)
+                } else {
+                    failure(msg)
+                };
+            }
         }
     };
     let entry = match refl.entry_point_names.first() {
@@ -435,10 +454,32 @@ fn rb_pair(module: &Module, h: naga::Handle<naga::GlobalVariable>) -> Value {
 
 pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
     let ep = &p.module.entry_points[p.ep_index];
+    // GLES 3.1 has no API to re-bind shader storage blocks or image uniforms (no
+    // glShaderStorageBlockBinding; image units come from the shader), so for 3.10 those get
+    // `layout(binding = N)`: N numbers the module's storage buffers, and separately its
+    // storage images, in (set, binding) order. Uniform blocks and samplers stay unbound
+    // (bound by name with glUniformBlockBinding / glUniform1i), as in 3.00.
+    let mut binding_map = glsl::BindingMap::default();
+    let mut gl_bindings: BTreeMap<(u32, u32), u8> = BTreeMap::new();
+    if version >= 310 {
+        let (mut ssbo, mut image) = (0u32, 0u32);
+        for (rb, h) in sorted_resources(&p.module) {
+            let var = &p.module.global_variables[h];
+            let counter = match kind_of(&p.module, var) {
+                "storage_buffer" => &mut ssbo,
+                "storage_texture" => &mut image,
+                _ => continue,
+            };
+            let Ok(n) = u8::try_from(*counter) else { continue };
+            binding_map.insert(rb, n);
+            gl_bindings.insert((rb.group, rb.binding), n);
+            *counter += 1;
+        }
+    }
     let options = glsl::Options {
         version: glsl::Version::Embedded { version, is_webgl: false },
         writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
-        binding_map: Default::default(),
+        binding_map,
         zero_initialize_workgroup_memory: true,
     };
     let pipeline_options = glsl::PipelineOptions {
@@ -483,7 +524,11 @@ pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
         let entry = json!({"name": name, "set": b.group, "binding": b.binding, "variable": var.name});
         match var.space {
             AddressSpace::Uniform => uniform_blocks.push(entry),
-            AddressSpace::Storage { .. } => storage_blocks.push(entry),
+            AddressSpace::Storage { .. } => {
+                let mut e = entry;
+                e["gl_binding"] = json!(gl_bindings.get(&(b.group, b.binding)));
+                storage_blocks.push(e)
+            }
             _ => {}
         }
     }
@@ -495,7 +540,8 @@ pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
         let tex = &m.global_variables[tm.texture];
         let is_storage = matches!(m.types[tex.ty].inner, TypeInner::Image { class: ImageClass::Storage { .. }, .. });
         if is_storage {
-            images.push(json!({"name": name, "image": rb_pair(m, tm.texture), "variable": tex.name}));
+            let gl = tex.binding.and_then(|b| gl_bindings.get(&(b.group, b.binding)));
+            images.push(json!({"name": name, "image": rb_pair(m, tm.texture), "variable": tex.name, "gl_binding": gl}));
         } else {
             samplers.push(json!({
                 "name": name,
@@ -528,10 +574,11 @@ pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
     // naga names every user varying `_<from>2<to>_location<N>` (`_p2vs_`: vertex attributes,
     // `_vs2fs_`: vertex -> fragment, `_fs2p_`: fragment outputs); ES 300 declares the varyings
     // without locations, so GL links them by these names.
-    let io_re = Regex::new(
+    static IO_RE: std::sync::OnceLock<Regex> = std::sync::OnceLock::new();
+    let io_re = IO_RE.get_or_init(|| Regex::new(
         r"^(?:layout\(location = (\d+)[^)]*\) )?(?:(?:smooth|flat|noperspective|centroid|sample) )*(in|out) (?:(?:highp|mediump|lowp) )?\w+ (_\w+?_location(\d+))(?:\[\d+\])?;$",
     )
-    .unwrap();
+    .unwrap());
     let mut ins: Vec<(u32, Value)> = Vec::new();
     let mut outs: Vec<(u32, Value)> = Vec::new();
     for line in text.lines() {

@@ -1,0 +1,180 @@
+"""The harness end to end: every canonical scene on every runtime, bit-exact against the
+reference runtime, against the committed goldens, with Vulkan validation on; skipping is
+lossless; a tampered golden fails and names itself; bad scenes are clear errors."""
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, toonflect
+
+sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "toolchain")]
+from toonflect_harness import compare, planner, render, runtimes  # noqa: E402
+from toonflect_harness.scenes import canonical, resolve_scene     # noqa: E402
+
+SCENES = canonical()
+ALL = list(runtimes.RUNTIMES)
+
+
+def test_canonical_scenes_exist():
+    assert {"toon-basics", "planar-mirror"} <= set(SCENES)
+
+
+def test_every_runtime_is_available_here():
+    p = toonflect("runtimes", check=0)
+    lines = p.stdout.strip().splitlines()
+    assert [l.split()[0] for l in lines] == ALL
+    for l in lines:
+        assert l.split()[2] == "yes", l
+
+
+@pytest.fixture(scope="module")
+def verified(tmp_path_factory):
+    """One `toonflect verify` over every scene and runtime, with validation on."""
+    d = tmp_path_factory.mktemp("verify")
+    p = toonflect("verify", "--validation", "--report", d / "report", timeout=900)
+    return p, d / "report"
+
+
+def test_verify_passes_on_every_scene_and_runtime(verified):
+    p, report = verified
+    assert p.returncode == 0, p.stdout + p.stderr
+    m = re.search(r"(\d+)/(\d+) comparisons within thresholds", p.stdout)
+    n_frames = sum(resolve_scene(s).frames for s in SCENES)
+    # per frame: every non-reference runtime against the reference, every runtime against its golden
+    assert int(m.group(1)) == int(m.group(2)) == n_frames * (2 * len(ALL) - 1)
+    html = (report / "index.html").read_text()
+    for s in SCENES:
+        assert s in html
+    for rt in ALL:
+        assert rt in html
+    imgs = re.findall(r"<img src='([^']+)'>", html)
+    assert imgs and all((report / i).is_file() for i in imgs)
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_all_runtimes_bit_exact_with_the_reference(scene, tmp_path):
+    run = render.render_scene(scene, ALL, tmp_path, validation=True, log=lambda m: None)
+    assert not run.errors, run.errors
+    ref = run.images[runtimes.REFERENCE]
+    assert len(ref) == resolve_scene(scene).frames
+    for rt in ALL:
+        assert run.validation[rt] == [], (rt, run.validation[rt][:3])
+        for i, img in enumerate(run.images[rt]):
+            assert img.shape == (240, 320, 4)
+            d = int(np.abs(img.astype(int) - ref[i].astype(int)).max())
+            assert d == 0, f"{scene}/{rt}/{i}: max difference {d}"
+    # the picture is not empty: several distinct colours, outlines (black) present
+    img = ref[0][..., :3].reshape(-1, 3)
+    assert len(np.unique(img, axis=0)) > 8
+    assert (img.sum(axis=1) == 0).mean() > 0.005
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_skipping_is_lossless(scene, tmp_path):
+    a = render.render_scene(scene, ["vulkan-spirv"], tmp_path / "skip", skip=True, validation=True, log=lambda m: None)
+    b = render.render_scene(scene, ["vulkan-spirv"], tmp_path / "noskip", skip=False, validation=True, log=lambda m: None)
+    assert not a.errors and not b.errors
+    for x, y in zip(a.images["vulkan-spirv"], b.images["vulkan-spirv"]):
+        assert np.array_equal(x, y)
+    passes_a = sum(len(f["passes"]) for f in a.plan_summary["frames"])
+    passes_b = sum(len(f["passes"]) for f in b.plan_summary["frames"])
+    assert passes_a <= passes_b
+    assert all(not f["skipped"] for f in b.plan_summary["frames"])
+
+
+def test_planner_skips_what_the_image_does_not_need():
+    pm = planner.decide(resolve_scene("planar-mirror"))
+    for f in pm.frames:
+        names = [p.name for p in f.passes]
+        assert "reflect.mirror.shade" in names and not any("back_mirror" in n for n in names)
+        assert any("back_mirror" in s and "faces away" in s for s in f.skipped)
+    full = planner.decide(resolve_scene("planar-mirror"), skip=False)
+    assert any("reflect.back_mirror.shade" in [p.name for p in f.passes] for f in full.frames)
+    tb = planner.decide(resolve_scene("toon-basics"))
+    assert tb.radius_variant == "r4" and planner.decide(resolve_scene("toon-basics"), skip=False).radius_variant == "r8"
+
+
+def test_no_outline_scene_runs_no_outline_pass(tmp_path):
+    src = (ROOT / "harness" / "scenes" / "toon-basics.toml").read_text()
+    src = re.sub(r"outline_width = \d", "outline_width = 0", src).replace('name = "toon-basics"', 'name = "flat"')
+    (tmp_path / "flat.toml").write_text(src)
+    plan = planner.decide(resolve_scene(str(tmp_path / "flat.toml")))
+    assert [p.kind for p in plan.frames[0].passes] == ["shade"]
+    assert plan.variants() == {"toon": {"outline-off"}}
+    a = render.render_scene(str(tmp_path / "flat.toml"), ["vulkan-spirv"], tmp_path / "a", log=lambda m: None)
+    b = render.render_scene(str(tmp_path / "flat.toml"), ["vulkan-spirv"], tmp_path / "b", skip=False, log=lambda m: None)
+    assert all(np.array_equal(x, y) for x, y in zip(a.images["vulkan-spirv"], b.images["vulkan-spirv"]))
+
+
+def test_streaks_move_with_the_camera(tmp_path):
+    run = render.render_scene("planar-mirror", ["vulkan-spirv"], tmp_path, log=lambda m: None)
+    imgs = run.images["vulkan-spirv"]
+    # the streak highlight is pure white (highlight_color [1,1,1]); its pixels differ per frame
+    white = [np.all(im[..., :3] == 255, axis=-1) for im in imgs]
+    assert all(w.sum() > 200 for w in white)
+    assert not np.array_equal(white[0], white[1]) and not np.array_equal(white[1], white[2])
+
+
+def test_tampered_golden_fails_and_names_scene_runtime_frame(tmp_path):
+    gold = tmp_path / "golden"
+    shutil.copytree(ROOT / "tests" / "golden", gold)
+    victim = gold / "planar-mirror" / "gles-glsl300es" / "001.png"
+    img = compare.read_png(victim)
+    img[100:112, 150:162, :3] = 255 - img[100:112, 150:162, :3]       # a 12 x 12 region
+    compare.write_png(victim, img)
+    p = toonflect("verify", "--scene", "planar-mirror", "--runtime", "gles-glsl300es", "--golden-dir", gold,
+                  "--report", tmp_path / "report", check=1)
+    fails = [l for l in p.stderr.splitlines() if l.startswith("FAIL")]
+    assert len(fails) == 1 and "planar-mirror / gles-glsl300es / frame 001 vs golden" in fails[0], p.stderr
+
+
+def test_missing_golden_fails_and_says_how_to_bless(tmp_path):
+    gold = tmp_path / "golden"
+    shutil.copytree(ROOT / "tests" / "golden", gold)
+    (gold / "toon-basics" / "dawn-wgsl" / "000.png").unlink()
+    p = toonflect("verify", "--scene", "toon-basics", "--runtime", "dawn-wgsl", "--golden-dir", gold,
+                  "--report", tmp_path / "report", check=1)
+    assert "no golden" in p.stderr and "--bless" in p.stderr
+    p = toonflect("verify", "--scene", "toon-basics", "--runtime", "dawn-wgsl", "--golden-dir", gold,
+                  "--report", tmp_path / "report", "--bless", check=0)
+    assert (gold / "toon-basics" / "dawn-wgsl" / "000.png").exists()
+
+
+def test_render_writes_frames_and_timings(tmp_path):
+    toonflect("render", "--scene", "toon-basics", "--runtime", "vulkan-spirv", "--runtime", "gles-glsl310es",
+              "--out", tmp_path, check=0)
+    for rt in ("vulkan-spirv", "gles-glsl310es"):
+        assert sorted(p.name for p in (tmp_path / "toon-basics" / rt).glob("*.png")) == ["000.png", "001.png"]
+        t = json.loads((tmp_path / "toon-basics" / rt / "timings.json").read_text())
+        assert t["pipeline_create_ms"] > 0 and len(t["frames"]) == 2
+        assert [p["name"] for p in t["frames"][0]["passes"]] == ["shade", "outline_dilate", "outline_composite"]
+    vk = json.loads((tmp_path / "toon-basics" / "vulkan-spirv" / "timings.json").read_text())
+    assert all(p["gpu_ms"] is not None and p["gpu_ms"] >= 0 for p in vk["frames"][0]["passes"])
+
+
+@pytest.mark.parametrize("edit, msg", [
+    (lambda s: s.replace('technique = "mirror"', 'technique = "chrome"'), "unknown technique 'chrome'"),
+    (lambda s: s.replace("streak_weight = 0.6", "streak_wieght = 0.6"), "params.streak_wieght: unknown parameter"),
+    (lambda s: s.replace('streaks = "streaks"', 'streaks = "stripes"'), "no texture named 'stripes'"),
+    (lambda s: s.replace("outline_width = 2}", "outline_width = 99}", 1), "expected an outline width"),
+    (lambda s: s.replace("frames = 3", "frames = \"3\""), "frames"),
+])
+def test_bad_scene_is_a_clear_error(tmp_path, edit, msg):
+    src = edit((ROOT / "harness" / "scenes" / "planar-mirror.toml").read_text())
+    (tmp_path / "bad.toml").write_text(src)
+    p = toonflect("render", "--scene", tmp_path / "bad.toml", "--runtime", "vulkan-spirv", "--out", tmp_path / "o", check=2)
+    assert "bad.toml" in p.stderr and msg in p.stderr, p.stderr
+
+
+def test_unknown_runtime_and_scene_are_usage_errors(tmp_path):
+    p = toonflect("render", "--scene", "toon-basics", "--runtime", "metal", "--out", tmp_path, check=2)
+    assert "unknown runtime" in p.stderr
+    p = toonflect("render", "--scene", "nope", "--out", tmp_path, check=2)
+    assert "not a canonical scene" in p.stderr
