@@ -1,9 +1,9 @@
 """The dawn-wgsl executor (harness/dawn/exec_dawn.mjs through exec_dawn.py), rendering for real.
 
 GLSL 450 fixtures in tests/fixtures/dawn/ are compiled with the project's own compiler
-(`toonflect compile`, in-process) into a tmp dir; the FrameScripts are built here and the images are
-checked against values computed from Vulkan's conventions (row 0 = top = Vulkan NDC y = -1,
-texture row 0 = v = 0, counter-clockwise = front as seen in the image).
+(`toonflect compile`, in-process) into a tmp dir; the FrameScripts are built here and the
+images are checked against values computed from Vulkan's conventions (row 0 = top = Vulkan
+NDC y = -1, texture row 0 = v = 0, counter-clockwise = front as seen in the image).
 """
 from __future__ import annotations
 

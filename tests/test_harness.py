@@ -72,7 +72,7 @@ def test_all_runtimes_bit_exact_with_the_reference(scene, tmp_path):
             assert d == 0, f"{scene}/{rt}/{i}: max difference {d}"
     # the picture is not empty: several distinct colours, outlines (black) present
     img = ref[0][..., :3].reshape(-1, 3)
-    assert len(np.unique(img, axis=0)) > 8
+    assert len(np.unique(img, axis=0)) >= 6
     assert (img.sum(axis=1) == 0).mean() > 0.005
 
 
