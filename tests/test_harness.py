@@ -178,3 +178,21 @@ def test_unknown_runtime_and_scene_are_usage_errors(tmp_path):
     assert "unknown runtime" in p.stderr
     p = toonflect("render", "--scene", "nope", "--out", tmp_path, check=2)
     assert "not a canonical scene" in p.stderr
+
+
+def test_streak_texture_can_be_loaded_from_an_image(tmp_path):
+    """A scene texture given as an image file is read with OpenImageIO, rows top to bottom."""
+    img = np.zeros((16, 32, 4), np.uint8)
+    img[..., 3] = 255
+    img[3, :, :3] = 255              # one white row, near the top
+    img[:, 7, 0] = 200               # one reddish column
+    compare.write_png(tmp_path / "streaks.png", img)
+    src = (ROOT / "harness" / "scenes" / "planar-mirror.toml").read_text()
+    src = src.replace('generate = "streaks"\nparams = {size = 64, count = 5, seed = 7}', 'image = "streaks.png"')
+    (tmp_path / "s.toml").write_text(src)
+    em = planner.emit(planner.decide(resolve_scene(str(tmp_path / "s.toml"))), planner.Manifest(ROOT / "targets"))
+    tex = em.script["textures"]["tex.streaks"]
+    assert (tex["width"], tex["height"]) == (32, 16)
+    assert em.blobs[tex["data"]] == img.tobytes()
+    run = render.render_scene(str(tmp_path / "s.toml"), ["vulkan-spirv"], tmp_path / "out", log=lambda m: None)
+    assert not run.errors

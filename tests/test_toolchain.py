@@ -214,6 +214,28 @@ def test_noop_rebuild_compiles_nothing_and_include_edit_recompiles_only_its_user
     assert all("toon.frag" in w or w == "manifest.json" for w in edit["written"]), edit["written"]
 
 
+def test_up_to_date_stamp_never_hides_a_change(shader_tree, tmp_path):
+    out, cache = tmp_path / "out", tmp_path / "cache"
+    _build(shader_tree, out, cache)
+    noop = _build(shader_tree, out, cache)
+    assert noop.get("up_to_date") is True and noop["compiled"] == 0
+    good = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    victim = next(out.glob("hlsl/toon/*/toon.frag.hlsl"))
+    victim.write_text("broken")                             # an output edited by hand
+    gone = next(out.glob("glsl300es/outline/*/outline_dilate.frag.glsl"))
+    gone.unlink()                                           # and one deleted
+    again = _build(shader_tree, out, cache)
+    assert "up_to_date" not in again and again["compiled"] == 0
+    assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == good
+    os.utime(shader_tree / "include" / "toon_ramp.glsl")   # a touch: checked by content, nothing to do
+    touched = _build(shader_tree, out, cache)
+    assert "up_to_date" not in touched and touched["compiled"] == 0 and touched["written"] == []
+    (shader_tree / "include" / "toon_ramp.glsl").write_text(
+        (shader_tree / "include" / "toon_ramp.glsl").read_text() + "// an edit\n")
+    edited = _build(shader_tree, out, cache)
+    assert edited["compiled"] == 2
+
+
 def test_corrupt_cache_entry_is_detected_and_rebuilt(shader_tree, tmp_path):
     out, cache = tmp_path / "out", tmp_path / "cache"
     _build(shader_tree, out, cache)
@@ -221,7 +243,7 @@ def test_corrupt_cache_entry_is_detected_and_rebuilt(shader_tree, tmp_path):
     entries = sorted(cache.rglob("*.json"))
     entries[0].write_bytes(entries[0].read_bytes()[:-20] + b"garbage")
     entries[1].write_bytes(b"")
-    again = _build(shader_tree, out, cache)
+    again = _build(shader_tree, out, cache, "--force")     # past the up-to-date stamp
     assert again["cache_corrupt"] == 2
     assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
 
@@ -412,3 +434,9 @@ def test_missing_file_and_bad_define_are_usage_errors(tmp_path):
     (tmp_path / "x.glsl").write_text("")
     p = toonflect("compile", tmp_path / "x.glsl", "--out", tmp_path / "o", check=2)
     assert "unknown stage" in p.stderr
+
+
+def test_manifest_text_is_plain_two_space_json(built_pack):
+    """What orjson writes is exactly json.dumps(indent=2): stable diffs for reviewers."""
+    text = (built_pack[0] / "manifest.json").read_text(encoding="utf-8")
+    assert text == json.dumps(json.loads(text), indent=2, ensure_ascii=False) + "\n"

@@ -68,7 +68,10 @@ def register(cli):
             run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
                                log=lambda m: click.echo(m, err=True), device=device)
             sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
-            click.echo(f"{run.scene}: {len(run.images)} runtimes rendered, {sk} passes/draws skipped "
+            nv = sum(len(v) for v in run.plan_summary["variants"].values())
+            vs = sum(len(v) for v in run.plan_summary["variants_skipped"].values())
+            click.echo(f"{run.scene}: {len(run.images)} runtimes rendered; {sk} passes/draws skipped over "
+                       f"{len(run.plan_summary['frames'])} frames; {nv} variants used, {vs} of the pack's skipped "
                        f"(see {Path(out) / run.scene / 'plan.json'})")
             failed |= bool(run.errors)
         sys.exit(1 if failed else 0)

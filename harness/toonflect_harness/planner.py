@@ -506,8 +506,12 @@ def emit(plan: Plan, manifest: Manifest) -> Emitted:
         script["frames"].append(frame)
         frames_summary.append({"passes": [p.name for p in fp.passes], "skipped": fp.skipped,
                                "draws": sum(len(p.draws) for p in fp.passes)})
+    used = plan.variants()
+    in_pack = {t: set(e["variants"]) for t, e in manifest.doc.get("techniques", {}).items()}
     summary = {"scene": scene.name, "skip": plan.skip, "frames": frames_summary,
-               "variants": {t: sorted(v) for t, v in sorted(plan.variants().items())},
+               "variants": {t: sorted(v) for t, v in sorted(used.items())},
+               "variants_skipped": {t: sorted(vs - used.get(t, set())) for t, vs in sorted(in_pack.items())
+                                    if vs - used.get(t, set())},
                "pipelines": len(script["pipelines"])}
     return Emitted(script, blobs, summary)
 

@@ -56,10 +56,16 @@ class Report:
                 + f"; {len(self.written)} files written, {len(self.removed)} removed, {self.unchanged} unchanged")
 
 
-def _compile_units(units: list[Unit], target_names: list[str], jobs: int | None, report: Report):
+def _compiler(jobs: int | None, target_names: list[str]) -> Compiler:
+    """A compiler for one build. Its native workers start at the first cache miss (starting
+    them earlier, to overlap glslang's table set-up with reading the recipes, measured
+    slower on 2 cores: three busy processes)."""
+    return Compiler(Cache(cache_dir()), jobs)
+
+
+def _compile_units(comp: Compiler, units: list[Unit], target_names: list[str], report: Report):
     """Compile each distinct unit once; returns results aligned with `units`."""
-    cache = Cache(cache_dir())
-    comp = Compiler(cache, jobs)
+    cache = comp.cache
     try:
         keyed: dict[tuple, int] = {}
         uniq: list[Unit] = []
@@ -115,6 +121,14 @@ def pack_files(target_names: list[str], selection: dict[str, set[str]] | None, j
                shaders_dir: Path = SHADERS, include_dir: Path = INCLUDE) -> dict[str, bytes]:
     if not Path(shaders_dir).is_dir():
         raise UsageError(f"{display(shaders_dir)}: no such directory")
+    comp = _compiler(jobs, target_names)
+    try:
+        return _pack_files(comp, target_names, selection, report, variant_filter, shaders_dir, include_dir)
+    finally:
+        comp.close()
+
+
+def _pack_files(comp, target_names, selection, report, variant_filter, shaders_dir, include_dir) -> dict[str, bytes]:
     techs = recipe.load_all(shaders_dir)
     if not techs:
         raise UsageError(f"{display(shaders_dir)}: no technique folders (with technique.toml)")
@@ -132,7 +146,7 @@ def pack_files(target_names: list[str], selection: dict[str, set[str]] | None, j
             for st in tech.stages:
                 units.append(Unit(tech.folder / st, tech.stage_kind(st), v.defines_for(tech, st), [Path(include_dir)]))
                 where.append((tech, v, st))
-    results, versions = _compile_units(units, target_names, jobs, report)
+    results, versions = _compile_units(comp, units, target_names, report)
     files: dict[str, bytes] = {}
     techniques: dict[str, dict] = {}
     for (tech, v, st), res in zip(where, results):
@@ -197,11 +211,15 @@ def compile_files(paths: list[Path], out: Path, target_names: list[str], include
         if kind is None:
             raise UsageError(f"{p}: unknown stage (name stage files *.vert, *.frag or *.comp)")
         units.append(Unit(p.resolve(), kind, dict(defines), [Path(d).resolve() for d in include_dirs]))
-    names = [p.name for p in units and [u.source for u in units]]
+    names = [u.source.name for u in units]
     dup = {n for n in names if names.count(n) > 1}
     if dup:
         raise UsageError(f"two input files share the name {sorted(dup)[0]}: outputs would collide")
-    results, versions = _compile_units(units, target_names, jobs, report)
+    comp = _compiler(jobs, target_names)
+    try:
+        results, versions = _compile_units(comp, units, target_names, report)
+    finally:
+        comp.close()
     tdefs = tg.load_all()
     files, shaders = {}, {}
     for u, res in zip(units, results):

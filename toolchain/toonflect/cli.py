@@ -34,7 +34,8 @@ def cli():
 @click.option("--include", "include_dir", type=click.Path(path_type=Path), default=None, help="Include folder (default: include/).")
 @click.option("-j", "--jobs", type=click.IntRange(1, 256), default=None, help="Compiler processes (default: all cores).")
 @click.option("--json", "as_json", is_flag=True, help="Print the build report as JSON.")
-def build(targets_spec, features, scenes, check, out, shaders_dir, include_dir, jobs, as_json):
+@click.option("--force", is_flag=True, help="Re-check every input by content (ignore the up-to-date stamp).")
+def build(targets_spec, features, scenes, check, out, shaders_dir, include_dir, jobs, as_json, force):
     """Compile every technique in shaders/ to every target, into the pack under targets/."""
     from . import build as b, recipe
     from .paths import INCLUDE, SHADERS
@@ -65,6 +66,9 @@ def build(targets_spec, features, scenes, check, out, shaders_dir, include_dir, 
     for w in report.warnings:
         click.echo(w, err=True)
     click.echo(json.dumps(report.as_dict()) if as_json else report.summary())
+    if not scenes:
+        from . import stamp
+        stamp.record([a for a in _ARGV if a != "--force"], report.as_dict())
 
 
 @cli.command()
@@ -95,7 +99,12 @@ else:
     _register_harness(cli)
 
 
+_ARGV: list[str] = []
+
+
 def main(argv=None):
+    global _ARGV
+    _ARGV = list(sys.argv[1:] if argv is None else argv)
     try:
         cli.main(args=argv, prog_name="toonflect", standalone_mode=False)
     except click.exceptions.Abort:

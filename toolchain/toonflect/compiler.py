@@ -28,6 +28,26 @@ from .preprocess import Flattened, flatten
 NATIVE_STAGE = {"vertex": "vert", "fragment": "frag", "compute": "comp"}
 TRANSLATED = ["wgsl", "hlsl", "glsl300es", "glsl310es"]
 
+# glslang builds its built-in symbol tables once per process and language: GLSL 450 about
+# 110 ms, GLSL ES 3.10 about 65 ms, HLSL about 35 ms, GLSL ES 3.00 about 10 ms (measured,
+# docs/toolchain.md). With two or more workers the work is split so that each language's
+# tables are built in one process only: worker 0 compiles GLSL and checks WGSL and ES 3.00,
+# worker 1 checks HLSL and ES 3.10; and each worker builds its tables in the background
+# while Python prepares the sources.
+SPLIT = {0: ["wgsl", "glsl300es"], 1: ["hlsl", "glsl310es"]}
+_V = "void main() { gl_Position = vec4(0.0); }"
+_F = "layout(location = 0) out vec4 o; void main() { o = vec4(1.0); }"
+WARMUP = {
+    "glsl": [{"op": "glsl_to_spirv", "source": f"#version 450\n{_V}\n", "stage": "vert", "name": "warmup", "target_env": "vulkan1.1"},
+             {"op": "glsl_to_spirv", "source": f"#version 450\n{_F}\n", "stage": "frag", "name": "warmup", "target_env": "vulkan1.1"}],
+    "glsl300es": [{"op": "glsl_es_check", "source": f"#version 300 es\nprecision highp float;\n{s}\n", "stage": st}
+                  for s, st in ((_V, "vert"), (_F, "frag"))],
+    "glsl310es": [{"op": "glsl_es_check", "source": f"#version 310 es\nprecision highp float;\n{s}\n", "stage": st}
+                  for s, st in ((_V, "vert"), (_F, "frag"))],
+    "hlsl": [{"op": "hlsl_to_spirv", "source": "float4 main() : SV_Position { return 0; }\n", "stage": "vert", "entry": "main", "invert_y": False},
+             {"op": "hlsl_to_spirv", "source": "float4 main() : SV_Target0 { return 1; }\n", "stage": "frag", "entry": "main", "invert_y": False}],
+}
+
 
 @dataclass
 class Unit:
@@ -74,16 +94,29 @@ class Compiler:
             self._pool = self._native.NativePool(self.jobs)
         return self._pool
 
+    def warm(self, targets: list[str]) -> None:
+        """Start the workers and build glslang's tables for what each will do (see SPLIT)."""
+        pool = self.pool()
+        if pool.workers == 1:
+            plan = [WARMUP["glsl"] + [r for t in targets if t in WARMUP for r in WARMUP[t]]]
+        else:
+            plan = [WARMUP["glsl"] + [r for t in SPLIT[0] if t in targets for r in WARMUP.get(t, [])],
+                    [r for t in SPLIT[1] if t in targets for r in WARMUP.get(t, [])]]
+        pool.warm(plan)
+
+    def _pinned(self) -> bool:
+        return self.pool().workers >= 2
+
     def close(self):
         if self._pool is not None:
             self._pool.close()
             self._pool = None
 
-    def _run(self, requests: list[dict]) -> list[dict]:
+    def _run(self, requests: list[dict], affinity=None) -> list[dict]:
         if not requests:
             return []
         try:
-            return self.pool().run(requests)
+            return self.pool().run(requests, affinity)
         except self._native.NativeError as e:
             raise CompileError(f"toonflect-native failed: {e}") from None
 
@@ -93,6 +126,7 @@ class Compiler:
         for u in units:
             flat = flatten(u.source, u.include_dirs, u.defines)
             results.append(StageResult(u, flat, "sha256:" + hashlib.sha256(flat.text.encode()).hexdigest()))
+        self._targets = targets
         self._to_spirv(results)
         self._translate([r for r in results if r.spirv is not None], [t for t in targets if t in TRANSLATED])
         if "wgsl" in targets and self.tint:
@@ -107,12 +141,14 @@ class Compiler:
             keys[id(r)] = k
             if k not in todo and self.cache.get(k) is None:
                 todo[k] = r
+        if todo:
+            self.warm(self._targets)
         reqs = []
         for k, r in todo.items():
             reqs.append({"op": "glsl_to_spirv", "source": r.flat.text, "stage": NATIVE_STAGE[r.unit.stage],
                          "name": display(r.unit.source), "target_env": "vulkan1.1"})
         self.compiled += len(reqs)
-        resps = self._run(reqs)
+        resps = self._run(reqs, [0] * len(reqs) if self._pinned() and self.pool().workers == 2 else None)
         fresh: dict[str, dict] = {}
         val_reqs, val_keys = [], []
         for (k, r), resp in zip(todo.items(), resps):
@@ -122,7 +158,7 @@ class Compiler:
             fresh[k] = {"ok": True, "spirv": resp["spirv"], "log": resp.get("log", "")}
             val_reqs.append({"op": "spirv_validate", "spirv": resp["spirv"], "target_env": "vulkan1.1"})
             val_keys.append(k)
-        for k, resp in zip(val_keys, self._run(val_reqs)):
+        for k, resp in zip(val_keys, self._run(val_reqs, [0] * len(val_reqs) if self._pinned() and self.pool().workers == 2 else None)):
             if not resp.get("ok"):
                 fresh[k] = {"ok": False, "stage": "spirv-val", "log": resp.get("log") or resp.get("error", "")}
             else:
@@ -158,19 +194,34 @@ class Compiler:
             missing = [t for t in targets if have[t] is None]
             if missing or have["reflection"] is None:
                 plan.append((r, missing, keys))
-        reqs = [{"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
-                 "stage": NATIVE_STAGE[r.unit.stage], "targets": missing} for r, missing, _ in plan]
-        self.translated += len(reqs)
-        for (r, missing, keys), resp in zip(plan, self._run(reqs)):
+        # one request per (stage, worker share of the targets); a stage's reflection comes
+        # with every share, the first one is kept
+        reqs, where, affinity = [], [], []
+        shares = [(None, None)] if not self._pinned() else [(w, ts) for w, ts in SPLIT.items()]
+        for r, missing, keys in plan:
+            for w, ts in shares:
+                part = missing if ts is None else [t for t in missing if t in ts]
+                if not part and (w not in (None, 0)):
+                    continue
+                reqs.append({"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
+                             "stage": NATIVE_STAGE[r.unit.stage], "targets": part})
+                where.append((r, part, keys))
+                affinity.append(w)
+        self.translated += len(plan)
+        failed: set[int] = set()
+        for (r, part, keys), resp in zip(where, self._run(reqs, affinity if self._pinned() else None)):
             name = display(r.unit.source)
             if not resp.get("ok"):
-                r.errors.append(Diagnostic(name, None, None,
-                                           "naga could not read the SPIR-V glslang produced: "
-                                           + (resp.get("log") or resp.get("error") or "").strip()))
+                if id(r) not in failed:
+                    failed.add(id(r))
+                    r.errors.append(Diagnostic(name, None, None,
+                                               "naga could not read the SPIR-V glslang produced: "
+                                               + (resp.get("log") or resp.get("error") or "").strip()))
                 continue
-            r.reflection = resp["reflection"]
-            self.cache.put(keys["reflection"], r.reflection)
-            for t in missing:
+            if r.reflection is None:
+                r.reflection = resp["reflection"]
+                self.cache.put(keys["reflection"], r.reflection)
+            for t in part:
                 out = resp["outputs"].get(t)
                 if out is None:
                     r.errors.append(Diagnostic(name, None, None, f"{t}: no output from toonflect-native"))

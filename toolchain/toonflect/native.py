@@ -94,6 +94,7 @@ class _Worker:
         self.proc: subprocess.Popen | None = None
         self._stderr = None
         self._buf = b""
+        self._primed: dict | None = None     # a request sent ahead whose answer is unread
 
     def _start(self) -> None:
         path = _checked_binary()
@@ -160,9 +161,10 @@ class _Worker:
         line, _, self._buf = self._buf.partition(b"\n")
         return line
 
-    def call(self, req: dict) -> dict:
+    def _send(self, req: dict) -> None:
         if self.proc is None or self.proc.poll() is not None:
             self.proc = None
+            self._primed = None
             self._start()
         assert self.proc is not None and self.proc.stdin is not None
         data = (json.dumps(req, separators=(",", ":")) + "\n").encode("utf-8")
@@ -171,6 +173,19 @@ class _Worker:
             self.proc.stdin.flush()
         except (BrokenPipeError, OSError):
             raise self._died(req, "died") from None
+
+    def prime(self, req: dict) -> None:
+        """Start the process and send `req` without waiting: its answer is read (and
+        dropped) before the next call's. Used to warm glslang's built-in tables while the
+        caller is still preparing its requests."""
+        self._send(req)
+        self._primed = req
+
+    def call(self, req: dict) -> dict:
+        if self._primed is not None and self.proc is not None:
+            primed, self._primed = self._primed, None
+            self._read_line(primed)
+        self._send(req)
         line = self._read_line(req)
         try:
             resp = json.loads(line)
@@ -182,6 +197,13 @@ class _Worker:
 
     def close(self) -> None:
         proc, self.proc = self.proc, None
+        if proc is not None and self._primed is not None:
+            # only warmed up, never used: no answer anyone waits for
+            self._primed = None
+            try:
+                proc.kill()
+            except OSError:
+                pass
         if proc is not None:
             try:
                 if proc.stdin:
@@ -231,7 +253,20 @@ class NativePool:
     def call(self, request: dict) -> dict:
         return self.run([request])[0]
 
-    def run(self, requests: list[dict]) -> list[dict]:
+    def warm(self, per_worker: list[list[dict]]) -> None:
+        """Start workers now and have worker i run `per_worker[i]` (one `batch` request) in
+        the background, so that glslang's one-time built-in symbol tables are built while
+        the caller works. Answers are discarded."""
+        with self._lock:
+            for w, reqs in zip(self._workers, per_worker):
+                if reqs and w.proc is None:
+                    w.prime({"id": next(self._ids), "op": "batch",
+                             "requests": [dict(r, id=next(self._ids)) for r in reqs]})
+
+    def run(self, requests: list[dict], affinity: list[int | None] | None = None) -> list[dict]:
+        """Responses in request order. `affinity[i]`, when given and not None, pins request i
+        to worker `affinity[i] % workers` (so that each worker needs fewer of glslang's
+        per-language tables); the others go to whichever worker is free."""
         if self._closed:
             raise NativeError("NativePool is closed")
         if not requests:
@@ -246,15 +281,24 @@ class NativePool:
                 reqs.append(d)
             results: list[dict | None] = [None] * len(reqs)
             errors: list[tuple[int, BaseException]] = []
-            it = iter(range(len(reqs)))
+            n = len(self._workers)
+            pinned: list[list[int]] = [[] for _ in range(n)]
+            free: list[int] = []
+            for i in range(len(reqs)):
+                a = affinity[i] if affinity is not None else None
+                (pinned[a % n] if a is not None else free).append(i)
+            free.reverse()
+            for p in pinned:
+                p.reverse()
             it_lock = threading.Lock()
 
             def feed(worker: _Worker) -> None:
+                mine = pinned[worker.index]
                 while True:
                     with it_lock:
                         if errors:
                             return
-                        i = next(it, None)
+                        i = mine.pop() if mine else (free.pop() if free else None)
                     if i is None:
                         return
                     try:
@@ -266,7 +310,8 @@ class NativePool:
                     del resp["id"]
                     results[i] = resp
 
-            active = self._workers[: min(len(self._workers), len(reqs))]
+            active = [w for w in self._workers if pinned[w.index]] + \
+                [w for w in self._workers if not pinned[w.index]][: len(free)]
             if len(active) == 1:
                 feed(active[0])
             else:

@@ -22,6 +22,12 @@ def load_schema(name: str) -> dict:
     return json.loads((SCHEMA_DIR / f"{name}.schema.json").read_text())
 
 
+@functools.cache
+def _validator(schema_name: str):
+    import jsonschema
+    return jsonschema.Draft202012Validator(load_schema(schema_name))
+
+
 def field_path(parts) -> str:
     out = ""
     for p in parts:
@@ -38,8 +44,7 @@ def validate(data, schema_name: str, where: str) -> None:
     if cache.get(key) is not None:
         return
     import jsonschema
-    schema = load_schema(schema_name)
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = _validator(schema_name)
     errors = sorted(validator.iter_errors(data), key=lambda e: (list(map(str, e.absolute_path)), e.message))
     if errors:
         e = jsonschema.exceptions.best_match(errors)

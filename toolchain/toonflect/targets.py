@@ -5,6 +5,7 @@ is produced and validated and which conventions an integrator must know.
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 from .errors import UsageError
@@ -24,6 +25,7 @@ class Target:
     conventions: dict
 
 
+@functools.cache
 def load_all() -> dict[str, Target]:
     out = {}
     for name in ORDER:
