@@ -15,6 +15,7 @@ import hashlib
 import shutil
 import subprocess
 import tempfile
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -104,8 +105,6 @@ class Compiler:
                     [r for t in SPLIT[1] if t in targets for r in WARMUP.get(t, [])]]
         pool.warm(plan)
 
-    def _pinned(self) -> bool:
-        return self.pool().workers >= 2
 
     def close(self):
         if self._pool is not None:
@@ -126,111 +125,207 @@ class Compiler:
         for u in units:
             flat = flatten(u.source, u.include_dirs, u.defines)
             results.append(StageResult(u, flat, "sha256:" + hashlib.sha256(flat.text.encode()).hexdigest()))
-        self._targets = targets
-        self._to_spirv(results)
-        self._translate([r for r in results if r.spirv is not None], [t for t in targets if t in TRANSLATED])
+        translated = [t for t in targets if t in TRANSLATED]
+        todo = self._spirv_todo(results)
+        if todo:
+            self.warm(targets)
+        if todo and self.pool().workers == 2:
+            self._streamed(results, todo, translated)
+        else:
+            self._phased(results, todo, translated)
+        self._finish(results, translated)
         if "wgsl" in targets and self.tint:
             self._tint([r for r in results if r.spirv is not None])
         return results
 
-    def _to_spirv(self, results: list[StageResult]) -> None:
-        keys, todo = {}, {}
+    # -- the two schedules --------------------------------------------------------------------
+    def _phased(self, results, todo, targets) -> None:
+        """All GLSL -> SPIR-V on any worker, then all translations on any worker."""
+        resps = self._run([self._spirv_request(r) for r in todo.values()])
+        self._accept_spirv_batch(list(todo.items()), resps, None)
+        self._load_spirv(results)
+        jobs = []
         for r in results:
-            k = key_of({"op": "glsl_to_spirv+validate", "text": r.flat.text, "stage": r.unit.stage,
-                        "target_env": "vulkan1.1", "tools": self.key_tools})
-            keys[id(r)] = k
+            if r.spirv is not None:
+                missing, keys = self._translate_plan(r, targets)
+                if missing or r.reflection is None:
+                    jobs.append((r, missing, keys))
+        reqs = [self._translate_request(r, missing) for r, missing, _ in jobs]
+        self.translated += len(reqs)
+        for (r, missing, keys), resp in zip(jobs, self._run(reqs)):
+            self._accept_translation(r, missing, keys, resp)
+
+    def _streamed(self, results, todo, targets) -> None:
+        """Two workers, each with the glslang tables of its share only (SPLIT): worker 0
+        compiles every stage's GLSL and hands each SPIR-V on as it is made; worker 1
+        translates its share (HLSL, ES 3.10) of each as it arrives; then worker 0 translates
+        its own share (WGSL, ES 3.00) of all. No phase waits for the other's last stage."""
+        import queue
+        pool = self.pool()
+        handoff: queue.Queue = queue.Queue()
+        done = object()
+        failures: list[BaseException] = []
+        waiting: dict[str, list[StageResult]] = {}
+        for r in results:                       # stages whose SPIR-V is cached go first
+            if self._load_spirv([r]):
+                handoff.put(r)
+            elif not r.errors:
+                waiting.setdefault(self._spirv_key(r), []).append(r)
+
+        def worker0():
+            try:
+                for k, r in todo.items():
+                    resp = pool.call_on(0, self._spirv_request(r))
+                    self._accept_spirv_batch([(k, r)], [resp], lambda req: pool.call_on(0, req))
+                    for same in waiting.get(k, []):
+                        if self._load_spirv([same]):
+                            handoff.put(same)
+            except BaseException as e:  # noqa: BLE001 - re-raised below
+                failures.append(e)
+            finally:
+                handoff.put(done)
+
+        t = threading.Thread(target=worker0, daemon=True)
+        t.start()
+        plans = {}
+        while (r := handoff.get()) is not done:
+            missing, keys = self._translate_plan(r, targets)
+            plans[id(r)] = (missing, keys)
+            part = [x for x in missing if x in SPLIT[1]]
+            if part:
+                self._accept_translation(r, part, keys, self._call(1, self._translate_request(r, part)))
+        t.join()
+        if failures:
+            if isinstance(failures[0], self._native.NativeError):
+                raise CompileError(f"toonflect-native failed: {failures[0]}") from None
+            raise failures[0]
+        n = 0
+        for r in results:
+            if r.spirv is None or id(r) not in plans:
+                continue
+            missing, keys = plans[id(r)]
+            part = [x for x in missing if x not in SPLIT[1]]
+            if part or r.reflection is None:
+                self._accept_translation(r, part, keys, self._call(0, self._translate_request(r, part)))
+            n += bool(missing) or r.reflection is None
+        self.translated += n
+
+    def _call(self, worker: int, req: dict) -> dict:
+        try:
+            return self.pool().call_on(worker, req)
+        except self._native.NativeError as e:
+            raise CompileError(f"toonflect-native failed: {e}") from None
+
+    # -- GLSL -> SPIR-V -----------------------------------------------------------------------
+    def _spirv_key(self, r: StageResult) -> str:
+        return key_of({"op": "glsl_to_spirv+validate", "text": r.flat.text, "stage": r.unit.stage,
+                       "target_env": "vulkan1.1", "tools": self.key_tools})
+
+    def _spirv_todo(self, results) -> dict:
+        """cache key -> the first result that needs it compiled (one compile per distinct text)."""
+        todo = {}
+        self._fresh: dict[str, dict] = {}
+        for r in results:
+            k = self._spirv_key(r)
             if k not in todo and self.cache.get(k) is None:
                 todo[k] = r
-        if todo:
-            self.warm(self._targets)
-        reqs = []
-        for k, r in todo.items():
-            reqs.append({"op": "glsl_to_spirv", "source": r.flat.text, "stage": NATIVE_STAGE[r.unit.stage],
-                         "name": display(r.unit.source), "target_env": "vulkan1.1"})
-        self.compiled += len(reqs)
-        resps = self._run(reqs, [0] * len(reqs) if self._pinned() and self.pool().workers == 2 else None)
-        fresh: dict[str, dict] = {}
-        val_reqs, val_keys = [], []
-        for (k, r), resp in zip(todo.items(), resps):
+        return todo
+
+    def _spirv_request(self, r: StageResult) -> dict:
+        return {"op": "glsl_to_spirv", "source": r.flat.text, "stage": NATIVE_STAGE[r.unit.stage],
+                "name": display(r.unit.source), "target_env": "vulkan1.1"}
+
+    def _accept_spirv_batch(self, items, resps, call) -> None:
+        """Record compile results; validate the SPIR-V of each success (spirv-val) through
+        `call` (one request) or, when None, as one batch over the pool. Successes are cached."""
+        self.compiled += len(items)
+        val = []
+        for (k, r), resp in zip(items, resps):
             if not resp.get("ok"):
-                fresh[k] = {"ok": False, "log": resp.get("log") or resp.get("error", "")}
-                continue
-            fresh[k] = {"ok": True, "spirv": resp["spirv"], "log": resp.get("log", "")}
-            val_reqs.append({"op": "spirv_validate", "spirv": resp["spirv"], "target_env": "vulkan1.1"})
-            val_keys.append(k)
-        for k, resp in zip(val_keys, self._run(val_reqs, [0] * len(val_reqs) if self._pinned() and self.pool().workers == 2 else None)):
-            if not resp.get("ok"):
-                fresh[k] = {"ok": False, "stage": "spirv-val", "log": resp.get("log") or resp.get("error", "")}
+                self._fresh[k] = {"ok": False, "log": resp.get("log") or resp.get("error", "")}
             else:
-                self.cache.put(k, fresh[k])         # only successes are cached
+                self._fresh[k] = {"ok": True, "spirv": resp["spirv"], "log": resp.get("log", "")}
+                val.append((k, {"op": "spirv_validate", "spirv": resp["spirv"], "target_env": "vulkan1.1"}))
+        vresps = [call(req) for _, req in val] if call else self._run([req for _, req in val])
+        for (k, _), resp in zip(val, vresps):
+            if not resp.get("ok"):
+                self._fresh[k] = {"ok": False, "stage": "spirv-val", "log": resp.get("log") or resp.get("error", "")}
+            else:
+                self.cache.put(k, self._fresh[k])
+
+    def _load_spirv(self, results) -> bool:
+        """Fill r.spirv (or r.errors) from this build's compiles or the cache; True when
+        every result given now has SPIR-V."""
+        ok = True
         for r in results:
-            k = keys[id(r)]
-            entry = fresh.get(k) or self.cache.get(k)
+            if r.spirv is not None or r.errors:
+                ok &= r.spirv is not None
+                continue
+            k = self._spirv_key(r)
+            entry = self._fresh.get(k) or self.cache.get(k)
+            if entry is None:
+                ok = False
+                continue
             name = display(r.unit.source)
             if entry["ok"]:
                 r.spirv = base64.b64decode(entry["spirv"])
-            elif entry.get("stage") == "spirv-val":
+                continue
+            ok = False
+            if entry.get("stage") == "spirv-val":
                 r.errors.append(Diagnostic(name, None, None,
                                            f"spirv-val rejected the SPIR-V glslang produced: {entry['log'].strip()}"))
             else:
                 diags = diagnostics.from_glslang(entry["log"], name)
                 r.errors.extend(diags or [Diagnostic(name, None, None, entry["log"].strip() or "glslang failed")])
+        return ok
 
-    def _translate(self, results: list[StageResult], targets: list[str]) -> None:
-        versions = self.key_tools
-        plan = []      # (result, spirv_sha, missing targets, keys)
-        for r in results:
-            sha = hashlib.sha256(r.spirv).hexdigest()
-            keys = {t: key_of({"op": "naga_translate", "spirv": sha, "stage": r.unit.stage, "target": t,
-                               "tools": versions}) for t in targets}
-            keys["reflection"] = key_of({"op": "reflect", "spirv": sha, "stage": r.unit.stage, "tools": versions})
-            have = {t: self.cache.get(k) for t, k in keys.items()}
-            for t, v in have.items():
-                if v is not None:
-                    if t == "reflection":
-                        r.reflection = v
-                    else:
-                        r.outputs[t] = v
-            missing = [t for t in targets if have[t] is None]
-            if missing or have["reflection"] is None:
-                plan.append((r, missing, keys))
-        # one request per (stage, worker share of the targets); a stage's reflection comes
-        # with every share, the first one is kept
-        reqs, where, affinity = [], [], []
-        shares = [(None, None)] if not self._pinned() else [(w, ts) for w, ts in SPLIT.items()]
-        for r, missing, keys in plan:
-            for w, ts in shares:
-                part = missing if ts is None else [t for t in missing if t in ts]
-                if not part and (w not in (None, 0)):
-                    continue
-                reqs.append({"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
-                             "stage": NATIVE_STAGE[r.unit.stage], "targets": part})
-                where.append((r, part, keys))
-                affinity.append(w)
-        self.translated += len(plan)
-        failed: set[int] = set()
-        for (r, part, keys), resp in zip(where, self._run(reqs, affinity if self._pinned() else None)):
-            name = display(r.unit.source)
-            if not resp.get("ok"):
-                if id(r) not in failed:
-                    failed.add(id(r))
-                    r.errors.append(Diagnostic(name, None, None,
-                                               "naga could not read the SPIR-V glslang produced: "
-                                               + (resp.get("log") or resp.get("error") or "").strip()))
+    # -- SPIR-V -> targets --------------------------------------------------------------------
+    def _translate_plan(self, r: StageResult, targets: list[str]):
+        """(targets still to translate, cache keys); cached outputs and reflection are filled in."""
+        sha = hashlib.sha256(r.spirv).hexdigest()
+        keys = {t: key_of({"op": "naga_translate", "spirv": sha, "stage": r.unit.stage, "target": t,
+                           "tools": self.key_tools}) for t in targets}
+        keys["reflection"] = key_of({"op": "reflect", "spirv": sha, "stage": r.unit.stage, "tools": self.key_tools})
+        missing = []
+        for t, k in keys.items():
+            v = self.cache.get(k)
+            if v is None:
+                if t != "reflection":
+                    missing.append(t)
+            elif t == "reflection":
+                r.reflection = v
+            else:
+                r.outputs[t] = v
+        return missing, keys
+
+    def _translate_request(self, r: StageResult, targets: list[str]) -> dict:
+        return {"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
+                "stage": NATIVE_STAGE[r.unit.stage], "targets": targets}
+
+    def _accept_translation(self, r: StageResult, part: list[str], keys: dict, resp: dict) -> None:
+        name = display(r.unit.source)
+        if not resp.get("ok"):
+            msg = "naga could not read the SPIR-V glslang produced: " + (resp.get("log") or resp.get("error") or "").strip()
+            if not any(d.message == msg for d in r.errors):
+                r.errors.append(Diagnostic(name, None, None, msg))
+            return
+        if r.reflection is None:
+            r.reflection = resp["reflection"]
+            self.cache.put(keys["reflection"], r.reflection)
+        for t in part:
+            out = resp["outputs"].get(t)
+            if out is None:
+                r.errors.append(Diagnostic(name, None, None, f"{t}: no output from toonflect-native"))
                 continue
-            if r.reflection is None:
-                r.reflection = resp["reflection"]
-                self.cache.put(keys["reflection"], r.reflection)
-            for t in part:
-                out = resp["outputs"].get(t)
-                if out is None:
-                    r.errors.append(Diagnostic(name, None, None, f"{t}: no output from toonflect-native"))
-                    continue
-                entry = {k: out.get(k) for k in ("ok", "unsupported", "text", "log", "validated_by", "bindings", "entry_point")}
-                r.outputs[t] = entry
-                if entry["ok"] or entry.get("unsupported"):
-                    self.cache.put(keys[t], entry)
+            entry = {k: out.get(k) for k in ("ok", "unsupported", "text", "log", "validated_by", "bindings", "entry_point")}
+            r.outputs[t] = entry
+            if entry["ok"] or entry.get("unsupported"):
+                self.cache.put(keys[t], entry)
+
+    def _finish(self, results: list[StageResult], targets: list[str]) -> None:
         for r in results:
+            if r.spirv is None:
+                continue
             name = display(r.unit.source)
             for t in targets:
                 out = r.outputs.get(t)

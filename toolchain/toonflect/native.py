@@ -66,7 +66,7 @@ def _versions_of(path: str) -> dict:
 
 def versions() -> dict:
     """Exact tool versions (glslang, spirv_tools, naga, native, ...), cached per binary."""
-    return dict(_versions_of(str(_checked_binary())))
+    return dict(_identity(str(_checked_binary()))["versions"])
 
 
 def encode_spirv(data: bytes) -> str:
@@ -237,6 +237,7 @@ class NativePool:
             raise ValueError("workers must be at least 1")
         self._workers = [_Worker(i, timeout) for i in range(n)]
         self._ids = itertools.count(1)
+        self._id_lock = threading.Lock()
         self._lock = threading.Lock()      # one run() at a time
         self._closed = False
 
@@ -252,6 +253,17 @@ class NativePool:
 
     def call(self, request: dict) -> dict:
         return self.run([request])[0]
+
+    def call_on(self, worker: int, request: dict) -> dict:
+        """Send one request to worker `worker` and wait for its answer. Safe to use from one
+        thread per worker at a time (not together with run())."""
+        if self._closed:
+            raise NativeError("NativePool is closed")
+        with self._id_lock:
+            rid = next(self._ids)
+        resp = self._workers[worker % len(self._workers)].call(dict(request, id=rid))
+        del resp["id"]
+        return resp
 
     def warm(self, per_worker: list[list[dict]]) -> None:
         """Start workers now and have worker i run `per_worker[i]` (one `batch` request) in
@@ -341,21 +353,32 @@ class NativePool:
             pass
 
 
+def _identity(path: str) -> dict:
+    """{"sha256", "versions"} of the binary at `path`, remembered in a sidecar file next to
+    it (`<binary>.identity.json`, keyed by size and mtime) so that neither the hash nor the
+    `version` call is paid again while the binary stays the same."""
+    import hashlib
+    st = os.stat(path)
+    side = Path(path + ".identity.json")
+    stamp = [st.st_size, st.st_mtime_ns]
+    try:
+        got = json.loads(side.read_text())
+        if got.get("stat") == stamp and "sha256" in got and "versions" in got:
+            return got
+    except (OSError, ValueError):
+        pass
+    got = {"stat": stamp, "sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest(),
+           "versions": _versions_of(path)}
+    try:
+        from .cache import write_atomic
+        write_atomic(side, json.dumps(got).encode())
+    except OSError:
+        pass                          # a read-only install: recompute next time
+    return got
+
+
 def build_id() -> str:
     """SHA-256 of the toonflect-native binary: part of every cache key, so that rebuilding
     the native tool (a fixed rewrite, a new naga patch) invalidates what it produced even when
-    its version string is unchanged. Not written to manifests (it differs between machines).
-    Hashed once per binary file (path, size, mtime), remembered in the cache."""
-    import hashlib
-    import os
-    from .cache import Cache
-    from .paths import cache_dir
-    exe = _checked_binary()
-    st = os.stat(exe)
-    cache = Cache(cache_dir())
-    key = "native-build-" + hashlib.sha256(f"{exe}|{st.st_size}|{st.st_mtime_ns}".encode()).hexdigest()
-    got = cache.get(key)
-    if got is None:
-        got = hashlib.sha256(Path(exe).read_bytes()).hexdigest()
-        cache.put(key, got)
-    return got
+    its version string is unchanged. Not written to manifests (it differs between machines)."""
+    return _identity(str(_checked_binary()))["sha256"]
