@@ -68,6 +68,13 @@ _DEPTH_UPLOAD_WGSL = """
 
 
 def _wgpu():
+    # wgpu-native probes its OpenGL backend too (never used here), and EGL then prints
+    # "XDG_RUNTIME_DIR is invalid" once per probe when the variable is unset (CI, cron):
+    # give it a private one.
+    import os
+    import tempfile
+    if not os.environ.get("XDG_RUNTIME_DIR"):
+        os.environ["XDG_RUNTIME_DIR"] = tempfile.mkdtemp(prefix="toonflect-xdg-")
     try:
         import wgpu
     except Exception as e:  # pragma: no cover - depends on the machine

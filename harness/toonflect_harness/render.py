@@ -14,6 +14,7 @@ from __future__ import annotations
 import html
 import json
 import shutil
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -48,7 +49,8 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
     (sdir / "plan.json").write_text(json.dumps(emitted.summary, indent=1) + "\n")
     run = SceneRun(scene.name, emitted.summary)
     cache = Cache(cache_dir())
-    for name in runtime_names:
+    from tqdm import tqdm
+    for name in tqdm(runtime_names, desc=scene.name, unit="runtime", leave=False, disable=None, file=sys.stderr):
         rt = runtimes.RUNTIMES[name]
         ok, why = rt.available()
         if not ok:
