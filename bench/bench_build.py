@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "toolchain"))
 
-from toonflect import native, recipe  # noqa: E402
+from toonflect import recipe  # noqa: E402
 
 TOONFLECT = [sys.executable, "-m", "toonflect"]
 

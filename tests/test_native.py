@@ -6,7 +6,6 @@ toolchain/native) and the Debian tools spirv-val, spirv-cross and glslangValidat
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import subprocess
 import sys

@@ -268,7 +268,7 @@ def test_two_concurrent_builds_share_one_cache(shader_tree, tmp_path):
 def test_killed_build_leaves_no_corrupt_entry_or_partial_output(shader_tree, tmp_path):
     cache, out = tmp_path / "cache", tmp_path / "out"
     env = dict(os.environ, TOONFLECT_CACHE_DIR=str(cache))
-    for delay in (0.4, 0.8, 1.2):
+    for delay in (0.1, 0.25, 0.4):
         p = subprocess.Popen([sys.executable, "-m", "toonflect", "build", "--shaders", shader_tree / "shaders",
                               "--include", shader_tree / "include", "--out", out], env=env, cwd=ROOT,
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
@@ -277,7 +277,7 @@ def test_killed_build_leaves_no_corrupt_entry_or_partial_output(shader_tree, tmp
         p.wait()
     final = _build(shader_tree, out, cache)
     assert final["cache_corrupt"] == 0
-    ref = _build(shader_tree, tmp_path / "ref", tmp_path / "refcache")
+    _build(shader_tree, tmp_path / "ref", tmp_path / "refcache")
     got = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file() and not p.name.startswith(".")}
     want = {p.relative_to(tmp_path / "ref"): p.read_bytes() for p in (tmp_path / "ref").rglob("*") if p.is_file()}
     assert got == want
@@ -440,3 +440,9 @@ def test_manifest_text_is_plain_two_space_json(built_pack):
     """What orjson writes is exactly json.dumps(indent=2): stable diffs for reviewers."""
     text = (built_pack[0] / "manifest.json").read_text(encoding="utf-8")
     assert text == json.dumps(json.loads(text), indent=2, ensure_ascii=False) + "\n"
+
+
+def test_missing_compiler_is_an_environment_error_naming_the_fix(tmp_path):
+    p = toonflect("build", "--force", "--out", tmp_path / "o", env={"TOONFLECT_NATIVE": str(tmp_path / "nope")}, check=2)
+    assert "toonflect-native not found" in p.stderr and "make setup" in p.stderr
+    assert not (tmp_path / "o").exists()

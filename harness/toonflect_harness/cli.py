@@ -1,7 +1,6 @@
 """The harness's commands, registered on the `toonflect` CLI: runtimes, render, verify."""
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 

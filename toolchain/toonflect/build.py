@@ -12,18 +12,15 @@ Contract
 """
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import manifest as mf
 from . import recipe, targets as tg
 from .cache import Cache, write_atomic
-from .compiler import Compiler, StageResult, Unit, raise_errors
+from .compiler import Compiler, Unit, raise_errors
 from .errors import UsageError
-from .paths import INCLUDE, ROOT, SHADERS, TARGETS, cache_dir, display
+from .paths import INCLUDE, SHADERS, cache_dir, display
 
 
 @dataclass
@@ -102,6 +99,8 @@ def _write_tree(out: Path, files: dict[str, bytes], owned_dirs: list[str], repor
             report.written.append(rel)
         else:
             report.unchanged += 1
+    for stale in sorted(out.glob(".manifest.json.*.tmp")):    # left by a killed build
+        stale.unlink()
     for d in owned_dirs:
         base = out / d
         if not base.exists():

@@ -14,7 +14,6 @@ A team binds resources from this file alone: docs/manifest.md walks through it.
 from __future__ import annotations
 
 import hashlib
-import json
 
 from .compiler import StageResult
 from .paths import display
@@ -74,7 +73,6 @@ def _sampler_units(samplers: list[dict]) -> list[dict]:
 
 
 def _resource_targets(r: dict, res: StageResult, target_names: list[str]) -> dict:
-    sb = (r["set"], r["binding"])
     out = {}
     for t in target_names:
         if t == "spirv":

@@ -90,7 +90,11 @@ def _fingerprint(opts: dict) -> str:
     tint = shutil.which("tint")
     items.append(("file", tint or "(no tint)"))
     items += [("dir", os.path.join(out, t)) for t in targets] + [("file", os.path.join(out, "manifest.json"))]
-    return hashlib.sha256(repr(_stats(items)).encode()).hexdigest()
+    try:
+        top = sorted(os.listdir(out))          # a temporary file a killed build left there
+    except FileNotFoundError:
+        top = None
+    return hashlib.sha256(repr((_stats(items), top)).encode()).hexdigest()
 
 
 def _path(argv: list[str]) -> str:
