@@ -20,6 +20,7 @@ check: setup
 
 bench: setup
 	$(PY) bench/bench_build.py
+	$(PY) bench/bench_render.py
 
 clean:
 	rm -rf build

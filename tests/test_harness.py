@@ -195,3 +195,33 @@ def test_streak_texture_can_be_loaded_from_an_image(tmp_path):
     assert em.blobs[tex["data"]] == img.tobytes()
     run = render.render_scene(str(tmp_path / "s.toml"), ["vulkan-spirv"], tmp_path / "out", log=lambda m: None)
     assert not run.errors
+
+
+@pytest.mark.parametrize("scene", SCENES)
+def test_random_cameras_stay_bit_exact_on_every_runtime(scene, tmp_path):
+    """Numerical stress: seeded random camera poses (grazing views, near and far, looking
+    down and up) must still render identically on every runtime: ramp band edges, outline
+    dilation and the mirrored camera's oblique projection are where targets would drift."""
+    import tomllib
+    rng = np.random.default_rng(20261213)
+    src = (ROOT / "harness" / "scenes" / f"{scene}.toml").read_text()
+    data = tomllib.loads(src)
+    keys = []
+    for f in range(4):
+        az, el, dist = rng.uniform(-1.2, 1.2), rng.uniform(0.02, 1.1), rng.uniform(2.5, 12.0)
+        pos = [float(dist * np.sin(az)), float(0.2 + dist * np.sin(el)), float(dist * np.cos(az))]
+        tgt = [float(x) for x in rng.uniform([-1, 0, -1], [1, 1.5, 1])]
+        keys.append(f"[[camera.keys]]\nframe = {f}\nposition = {pos}\ntarget = {tgt}\n")
+    head, _, rest = src.partition("[[camera.keys]]")
+    rest = rest[rest.index("[[lights]]"):]
+    text = head.replace(f"frames = {data['frames']}", "frames = 4") + "".join(keys) + "\n" + rest
+    (tmp_path / f"{scene}.toml").write_text(text)
+    run = render.render_scene(str(tmp_path / f"{scene}.toml"), ALL, tmp_path / "out", log=lambda m: None)
+    assert not run.errors, run.errors
+    ref = run.images[runtimes.REFERENCE]
+    for im in ref:                      # every pose sees the scene, not just the background
+        assert len(np.unique(im[..., :3].reshape(-1, 3), axis=0)) >= 4
+    for rt in ALL:
+        for i, img in enumerate(run.images[rt]):
+            d = np.abs(img.astype(int) - ref[i].astype(int))
+            assert d.max() == 0, f"{scene}/{rt}/frame {i}: {int((d.max(axis=-1) > 0).sum())} pixels differ, max {d.max()}"

@@ -157,10 +157,22 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
 
 
 def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], runtime_names: list[str]) -> Path:
+    """build/report/index.html: a scenes-by-runtimes table, then every comparison over its
+    threshold with expected, actual and difference side by side, then (folded) the passing
+    ones and each scene's plan."""
     e = html.escape
-    rows = []
-    bad = sum(1 for c in checks if c.failures)
-    rows.append(f"<h1>toonflect verify</h1><p>{len(checks)} comparisons, {bad} over threshold.</p>")
+
+    def check_html(c: Check, open_: bool) -> str:
+        head = f"{e(c.scene)} / {e(c.runtime)}" + (f" / frame {c.frame:03d}" if c.frame >= 0 else "") + f" vs {e(c.against)}"
+        status = ("<b class=fail>" + e("; ".join(c.failures)) + "</b>") if c.failures else "<span class=pass>within thresholds</span>"
+        figs = e(", ".join(f"{k} {v:.4g}" for k, v in c.metrics.items())) if c.metrics else ""
+        imgs = "".join(f"<figure><img src='{e(p)}'><figcaption>{e(role)}</figcaption></figure>" for role, p in c.images.items())
+        return (f"<details class=check{' open' if open_ else ''}><summary>{head}: {status} <code>{figs}</code></summary>"
+                f"{imgs}</details>")
+
+    bad = [c for c in checks if c.failures]
+    rows = [f"<h1>toonflect verify</h1><p>{len(checks)} comparisons, "
+            f"<b class={'fail' if bad else 'pass'}>{len(bad)} over threshold</b>. Thresholds: tests/golden/thresholds.toml.</p>"]
     rows.append("<table class=summary><tr><th>scene</th>" + "".join(f"<th>{e(r)}</th>" for r in runtime_names) + "</tr>")
     for run in runs:
         cells = []
@@ -168,20 +180,22 @@ def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], ru
             cs = [c for c in checks if c.scene == run.scene and c.runtime == rt]
             fails = [c for c in cs if c.failures]
             worst = max((c.metrics["max_abs"] for c in cs if c.metrics), default=0)
-            cls = "fail" if fails else "pass"
-            cells.append(f"<td class={cls}>{'FAIL' if fails else 'ok'}<br><small>max diff {worst}</small></td>")
-        rows.append(f"<tr><td>{e(run.scene)}</td>{''.join(cells)}</tr>")
+            flip = max((c.metrics["flip_mean"] for c in cs if c.metrics), default=0.0)
+            cells.append(f"<td class={'fail' if fails else 'pass'}>{'FAIL' if fails else 'ok'}"
+                         f"<br><small>max diff {worst}, FLIP {flip:.4f}</small></td>")
+        rows.append(f"<tr><td><a href='#{e(run.scene)}'>{e(run.scene)}</a></td>{''.join(cells)}</tr>")
     rows.append("</table>")
+    if bad:
+        rows.append("<h2 class=fail>Over threshold</h2>" + "".join(check_html(c, True) for c in bad))
     for run in runs:
-        rows.append(f"<h2>{e(run.scene)}</h2><pre>{e(json.dumps(run.plan_summary, indent=1))}</pre>")
-        for c in [c for c in checks if c.scene == run.scene]:
-            head = f"{e(c.runtime)} frame {c.frame} vs {e(c.against)}"
-            status = "<b class=fail>" + e("; ".join(c.failures)) + "</b>" if c.failures else "<span class=pass>within thresholds</span>"
-            figs = e(json.dumps(c.metrics)) if c.metrics else ""
-            imgs = "".join(f"<figure><img src='{e(p)}'><figcaption>{e(role)}</figcaption></figure>" for role, p in c.images.items())
-            rows.append(f"<div class=check><h3>{head}</h3><p>{status} <code>{figs}</code></p>{imgs}</div>")
-    style = ("body{font-family:sans-serif} .fail{color:#b00} .pass{color:#070} td,th{border:1px solid #ccc;padding:4px}"
-             " figure{display:inline-block;margin:4px} img{image-rendering:pixelated;border:1px solid #888}")
+        rows.append(f"<h2 id='{e(run.scene)}'>{e(run.scene)}</h2>")
+        rows.append(f"<details><summary>frame plan: passes run and skipped, variants</summary>"
+                    f"<pre>{e(json.dumps(run.plan_summary, indent=1))}</pre></details>")
+        rows.extend(check_html(c, False) for c in checks if c.scene == run.scene and not c.failures)
+    style = ("body{font-family:sans-serif;margin:1em} .fail{color:#b00} .pass{color:#070}"
+             " td,th{border:1px solid #ccc;padding:4px 8px} table{border-collapse:collapse}"
+             " details.check{margin:2px 0} figure{display:inline-block;margin:4px}"
+             " img{image-rendering:pixelated;border:1px solid #888} summary{cursor:pointer}")
     path = report_dir / "index.html"
     path.write_text(f"<!doctype html><meta charset=utf-8><title>toonflect verify</title><style>{style}</style>{''.join(rows)}\n")
     return path
