@@ -52,7 +52,13 @@ if [ ! -x .venv/bin/python ]; then
 fi
 if [ ! -f "$STAMP" ] || [ pyproject.toml -nt "$STAMP" ]; then
   say "installing the toonflect package into .venv"
-  .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+  .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]' 2>&1 | grep -v '^\s*$' | grep -iv 'warning\|!!\|\*\*\*\|precedence\|strategy\|wheel_obj' || true
+  # setuptools' editable install puts an import-hook "finder" in a .pth file; importing it
+  # costs ~19 ms at every interpreter start (pathlib, importlib.util), a third of a no-op
+  # build. Our two package roots as plain sys.path entries import the same modules.
+  pth=$(ls .venv/lib/python3*/site-packages/__editable__.toonflect-*.pth)
+  printf '%s\n%s\n' "$PWD/toolchain" "$PWD/harness" > "$pth"
+  .venv/bin/python -c 'import toonflect.cli, toonflect_harness.cli' || { echo "setup: the toonflect package does not import" >&2; exit 2; }
   touch "$STAMP"
 fi
 

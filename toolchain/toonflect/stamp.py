@@ -1,36 +1,31 @@
 """Up-to-date stamps: a no-op `toonflect build` answered without reading a source.
 
 Contract
-- After every successful `toonflect build`, a stamp records a fingerprint of everything the
-  build read and wrote: the stat (size, mtime, ctime, inode) of every file under the shader
-  and include folders, the target definitions, the schemas, the toolchain's own Python
-  files, the native compiler binary and tint, and every file of the pack it wrote.
-- A later `toonflect build` with the same arguments whose fingerprint is equal prints the
-  last report (nothing compiled, nothing written) and exits: nothing can have changed, since
-  any edit of a file changes its ctime, which no tool can set back. Anything else (an edit,
-  a touch, a deleted output, other arguments, `--force`, `--check`, `--scene`) takes the
-  normal content-addressed path, which decides by content what to rebuild.
-- This module imports nothing but the standard library, so that the check costs little more
-  than starting Python.
+- After every successful `toonflect build`, a stamp records the stat (size, mtime, ctime,
+  inode) of everything the build read and wrote: every file under the shader and include
+  folders, the target definitions, the schemas, the toolchain's own Python files, the
+  native compiler binary and tint, and every file of the pack (with the names at its top).
+- A later `toonflect build` with the same arguments in the same folder whose stat list is
+  equal prints the last report (nothing compiled, nothing written) and exits: nothing can
+  have changed, since any edit of a file changes its ctime, which no tool can set back.
+  Anything else (an edit, a touch, a deleted or added output, other arguments, `--force`,
+  `--check`, `--scene`) takes the normal content-addressed path, which decides by content.
+- The check must cost little more than starting Python, so this module imports only `os`,
+  `sys` and `zlib`, and compares the stat list itself (no hashing): the stamp stores it.
 """
-from __future__ import annotations
-
-import hashlib
-import json
 import os
-import shutil
 import sys
+import zlib
 
-from .paths import ROOT, cache_dir
-
+_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TARGETS = ["spirv", "wgsl", "hlsl", "glsl300es", "glsl310es"]
 _VALUED = {"--targets", "--out", "--shaders", "--include", "-j", "--jobs", "--features"}
 _FLAGS = {"--json"}
 
 
-def _options(argv: list[str]) -> dict | None:
+def _options(argv):
     """The build options this fast path understands, or None (take the normal path)."""
-    opts: dict[str, list[str]] = {}
+    opts = {}
     it = iter(argv[1:])
     for a in it:
         key, eq, val = a.partition("=")
@@ -47,91 +42,100 @@ def _options(argv: list[str]) -> dict | None:
     return opts
 
 
-def _stats(paths_or_dirs) -> list:
-    out = []
+def _which(name):
+    for d in os.environ.get("PATH", "").split(os.pathsep):
+        p = os.path.join(d, name)
+        if os.path.isfile(p) and os.access(p, os.X_OK):
+            return p
+    return None
+
+
+def _state(opts) -> str:
+    """The stat list of every input and output of this build, as one string."""
+    def one(key, default):
+        v = opts.get(key)
+        return os.path.abspath(v[-1]) if v else default
+    shaders = one("--shaders", os.path.join(_ROOT, "shaders"))
+    include = one("--include", os.path.join(_ROOT, "include"))
+    out = one("--out", os.path.join(_ROOT, "targets"))
+    chosen = opts.get("--targets", [",".join(TARGETS)])[-1].split(",")
+    native = os.environ.get("TOONFLECT_NATIVE") or os.path.join(_ROOT, "toolchain", "native", "target", "release", "toonflect-native")
+    rows = []
 
     def add(p):
         try:
             st = os.stat(p)
-        except FileNotFoundError:
-            out.append((p, None))
-            return
-        out.append((p, st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino))
+            rows.append(f"{p} {st.st_size} {st.st_mtime_ns} {st.st_ctime_ns} {st.st_ino}")
+        except OSError:
+            rows.append(f"{p} -")
 
     def walk(d):
         try:
             entries = sorted(os.scandir(d), key=lambda e: e.name)
-        except FileNotFoundError:
-            out.append((d, None))
+        except OSError:
+            rows.append(f"{d} -")
             return
         for e in entries:
-            if e.is_dir(follow_symlinks=False):
-                walk(e.path)
-            else:
-                add(e.path)
+            walk(e.path) if e.is_dir(follow_symlinks=False) else add(e.path)
 
-    for kind, p in paths_or_dirs:
-        walk(p) if kind == "dir" else add(p)
-    return out
-
-
-def _fingerprint(opts: dict) -> str:
-    def one(key, default):
-        v = opts.get(key)
-        return os.path.abspath(v[-1]) if v else default
-    shaders = one("--shaders", str(ROOT / "shaders"))
-    include = one("--include", str(ROOT / "include"))
-    out = one("--out", str(ROOT / "targets"))
-    targets = [t for t in TARGETS if not opts.get("--targets") or t in opts["--targets"][-1].split(",")]
-    native = os.environ.get("TOONFLECT_NATIVE") or str(ROOT / "toolchain" / "native" / "target" / "release" / "toonflect-native")
-    items = [("dir", shaders), ("dir", include), ("dir", str(ROOT / "docs" / "schemas")),
-             ("dir", str(ROOT / "toolchain" / "toonflect")), ("file", native)]
-    items += [("file", str(ROOT / "targets" / f"{t}.toml")) for t in TARGETS]
-    tint = shutil.which("tint")
-    items.append(("file", tint or "(no tint)"))
-    items += [("dir", os.path.join(out, t)) for t in targets] + [("file", os.path.join(out, "manifest.json"))]
+    for d in (shaders, include, os.path.join(_ROOT, "docs", "schemas"), os.path.join(_ROOT, "toolchain", "toonflect")):
+        walk(d)
+    for p in [native, _which("tint") or "(no tint)"] + [os.path.join(_ROOT, "targets", f"{t}.toml") for t in TARGETS]:
+        add(p)
+    for t in TARGETS:
+        if t in chosen:
+            walk(os.path.join(out, t))
+    add(os.path.join(out, "manifest.json"))
     try:
-        top = sorted(os.listdir(out))          # a temporary file a killed build left there
-    except FileNotFoundError:
-        top = None
-    return hashlib.sha256(repr((_stats(items), top)).encode()).hexdigest()
+        rows.append("top: " + " ".join(sorted(os.listdir(out))))   # e.g. a temporary file a killed build left
+    except OSError:
+        rows.append("top: -")
+    return "\n".join(rows)
 
 
-def _path(argv: list[str]) -> str:
-    key = hashlib.sha256(json.dumps([os.getcwd(), argv]).encode()).hexdigest()
-    return str(cache_dir() / "stamps" / f"{key}.json")
+def _path(argv) -> str:
+    ident = "\0".join([os.getcwd()] + argv)
+    base = os.environ.get("TOONFLECT_CACHE_DIR") or os.path.join(_ROOT, "build", "cache")
+    return os.path.join(os.path.abspath(base), "stamps", f"{zlib.crc32(ident.encode()):08x}-{len(ident)}.txt"), ident
 
 
-def try_noop(argv: list[str]) -> bool:
-    """True (after printing the report) when this build is a no-op by the stamp."""
+def try_noop(argv) -> bool:
+    """True (after printing the last report) when this build is a no-op by the stamp."""
     opts = _options(argv)
     if opts is None:
         return False
+    path, ident = _path(argv)
     try:
-        with open(_path(argv)) as f:
-            stamp = json.load(f)
-        if stamp["fingerprint"] != _fingerprint(opts):
-            return False
-        rep = stamp["report"]
-    except (OSError, ValueError, KeyError, TypeError):
+        with open(path, encoding="utf-8") as f:
+            got_ident, summary, report, state = f.read().split("\n\x1e\n", 3)
+    except (OSError, ValueError):
         return False
-    n = rep["unchanged"] + len(rep["written"])
+    if got_ident != ident or state != _state(opts):
+        return False
     if "--json" in opts:
-        print(json.dumps(dict(rep, compiled=0, translated=0, cache_hits=0, cache_misses=0, cache_corrupt=0,
-                              tint_validated=0, written=[], removed=[], unchanged=n, warnings=[], up_to_date=True)))
+        print(report)
     else:
-        for w in rep.get("warnings", []):
-            print(w, file=sys.stderr)
-        print(f"{rep['variants']} variants ({rep['variants_skipped']} skipped), {n} files: up to date "
-              f"(no input or output changed since the last build; --force re-checks every input)")
+        print(summary)
     return True
 
 
-def record(argv: list[str], report: dict) -> None:
+def record(argv, report: dict) -> None:
     """Write the stamp of a build that has just succeeded (atomically)."""
     opts = _options(argv)
     if opts is None:
         return
-    from .cache import write_atomic
+    import json
     from pathlib import Path
-    write_atomic(Path(_path(argv)), json.dumps({"fingerprint": _fingerprint(opts), "report": report}).encode())
+    from .cache import write_atomic
+    n = report["unchanged"] + len(report["written"])
+    summary = (f"{report['variants']} variants ({report['variants_skipped']} skipped), {n} files: up to date "
+               f"(no input or output changed since the last build; --force re-checks every input)")
+    noop = dict(report, compiled=0, translated=0, cache_hits=0, cache_misses=0, cache_corrupt=0, tint_validated=0,
+                written=[], removed=[], unchanged=n, up_to_date=True)
+    path, ident = _path(argv)
+    text = "\n\x1e\n".join([ident, summary, json.dumps(noop), _state(opts)])
+    write_atomic(Path(path), text.encode("utf-8"))
+
+
+if __name__ == "__main__":      # pragma: no cover
+    sys.exit(0 if try_noop(sys.argv[1:]) else 1)
