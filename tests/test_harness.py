@@ -225,3 +225,20 @@ def test_random_cameras_stay_bit_exact_on_every_runtime(scene, tmp_path):
         for i, img in enumerate(run.images[rt]):
             d = np.abs(img.astype(int) - ref[i].astype(int))
             assert d.max() == 0, f"{scene}/{rt}/frame {i}: {int((d.max(axis=-1) > 0).sum())} pixels differ, max {d.max()}"
+
+
+def test_a_gltf_asset_renders_the_same_everywhere(tmp_path):
+    """A team's own glTF mesh in a scene: loaded, drawn with outlines, bit-exact across runtimes."""
+    src = (ROOT / "harness" / "scenes" / "toon-basics.toml").read_text()
+    gltf = (ROOT / "tests" / "fixtures" / "gltf" / "tetrahedron.gltf").as_posix()
+    src = src.replace('mesh = {kind = "box", size = [1.0, 1.0, 1.0]}', f'mesh = {{kind = "gltf", path = "{gltf}"}}')
+    assert "gltf" in src
+    (tmp_path / "g.toml").write_text(src.replace('name = "toon-basics"', 'name = "gltf-scene"'))
+    run = render.render_scene(str(tmp_path / "g.toml"), ["vulkan-spirv", "gles-glsl300es", "wgpu-wgsl"], tmp_path / "o",
+                              validation=True, log=lambda m: None)
+    assert not run.errors, run.errors
+    base = render.render_scene("toon-basics", ["vulkan-spirv"], tmp_path / "b", log=lambda m: None)
+    assert not np.array_equal(run.images["vulkan-spirv"][0], base.images["vulkan-spirv"][0])   # the mesh is there
+    for rt in ("gles-glsl300es", "wgpu-wgsl"):
+        for a, b in zip(run.images["vulkan-spirv"], run.images[rt]):
+            assert np.array_equal(a, b), rt

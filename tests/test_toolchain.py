@@ -122,7 +122,16 @@ def test_target_bindings_round_trip_to_the_same_sets_and_bindings(built_pack, tm
         assert resp["ok"], (key, t, resp.get("log"))
         spv = tmp_path / "x.spv"
         spv.write_bytes(base64.b64decode(resp["spirv"]))
-        got = _spirv_cross_resources(_reflect(spv))
+        refl = _reflect(spv)
+        got = _spirv_cross_resources(refl)
+        # the stage interface keeps its locations (vertex inputs, varyings, colour outputs);
+        # glslang's HLSL front end drops inputs the stage never reads
+        got_in = {i["location"] for i in refl.get("inputs", []) if "location" in i}
+        assert got_in <= {i["location"] for i in s["inputs"]}, (key, t, "inputs")
+        if t == "wgsl" or s["stage"] == "vertex":
+            assert got_in == {i["location"] for i in s["inputs"]}, (key, t, "inputs")
+        assert sorted(o["location"] for o in refl.get("outputs", []) if "location" in o) == \
+            sorted(o["location"] for o in s["outputs"]), (key, t, "outputs")
         used = {(x["set"], x["binding"]) for x in s["resources"] if x["used"]}
         declared = {(x["set"], x["binding"]) for x in s["resources"]}
         assert used <= set(got) <= declared, (key, t)      # the round trips may drop unused ones
