@@ -121,7 +121,8 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
                 gpath = golden_dir / run.scene / rt / f"{i:03d}.png"
                 tag = f"{run.scene}/{rt}/{i:03d}"
                 actual = report_dir / "img" / f"{tag}.actual.png"
-                cmp.write_png(actual, img)
+                if not actual.exists():             # the reference's frames are written above
+                    cmp.write_png(actual, img)
                 if bless:
                     cmp.write_png(gpath, img)
                 if rt != runtimes.REFERENCE and ref is not None:

@@ -5,8 +5,9 @@ Flow for one stage (docs/toolchain.md has the picture):
       SPIR-V --naga--> WGSL (naga validator [+ tint]), HLSL (glslang HLSL front end),
                        GLSL ES 3.00 / 3.10 (glslang ES profile); reflection from naga's IR.
 Every step's result is cached by content (cache.py). All glslang work of a build goes to
-one `toonflect-native` process per core, in two batches (GLSL -> SPIR-V, then SPIR-V ->
-targets), so no step pays a process start or glslang's built-in table set-up per file.
+one `toonflect-native` process per core (`-j`), so no step pays a process start or
+glslang's built-in table set-up per file. With two workers the work is streamed between
+them (`_streamed`); otherwise it runs in two phases over all workers (`_phased`).
 """
 from __future__ import annotations
 
@@ -31,10 +32,10 @@ TRANSLATED = ["wgsl", "hlsl", "glsl300es", "glsl310es"]
 
 # glslang builds its built-in symbol tables once per process and language: GLSL 450 about
 # 110 ms, GLSL ES 3.10 about 65 ms, HLSL about 35 ms, GLSL ES 3.00 about 10 ms (measured,
-# docs/toolchain.md). With two or more workers the work is split so that each language's
-# tables are built in one process only: worker 0 compiles GLSL and checks WGSL and ES 3.00,
-# worker 1 checks HLSL and ES 3.10; and each worker builds its tables in the background
-# while Python prepares the sources.
+# docs/toolchain.md). With two workers the work is split so that each language's tables are
+# built in one process only: worker 0 compiles GLSL and checks WGSL and ES 3.00, worker 1
+# checks HLSL and ES 3.10, and builds its tables while worker 0 compiles. (More workers
+# share the phases freely; the two first ones are warmed the same way.)
 SPLIT = {0: ["wgsl", "glsl300es"], 1: ["hlsl", "glsl310es"]}
 _V = "void main() { gl_Position = vec4(0.0); }"
 _F = "layout(location = 0) out vec4 o; void main() { o = vec4(1.0); }"
@@ -105,7 +106,6 @@ class Compiler:
                     [r for t in SPLIT[1] if t in targets for r in WARMUP.get(t, [])]]
         pool.warm(plan)
 
-
     def close(self):
         if self._pool is not None:
             self._pool.close()
@@ -119,7 +119,6 @@ class Compiler:
         except self._native.NativeError as e:
             raise CompileError(f"toonflect-native failed: {e}") from None
 
-    # -- the two phases -------------------------------------------------------------------
     def compile(self, units: list[Unit], targets: list[str]) -> list[StageResult]:
         results = []
         for u in units:
