@@ -111,11 +111,11 @@ class Compiler:
             self._pool.close()
             self._pool = None
 
-    def _run(self, requests: list[dict], affinity=None) -> list[dict]:
+    def _run(self, requests: list[dict]) -> list[dict]:
         if not requests:
             return []
         try:
-            return self.pool().run(requests, affinity)
+            return self.pool().run(requests)
         except self._native.NativeError as e:
             raise CompileError(f"toonflect-native failed: {e}") from None
 

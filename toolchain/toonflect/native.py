@@ -275,10 +275,9 @@ class NativePool:
                     w.prime({"id": next(self._ids), "op": "batch",
                              "requests": [dict(r, id=next(self._ids)) for r in reqs]})
 
-    def run(self, requests: list[dict], affinity: list[int | None] | None = None) -> list[dict]:
-        """Responses in request order. `affinity[i]`, when given and not None, pins request i
-        to worker `affinity[i] % workers` (so that each worker needs fewer of glslang's
-        per-language tables); the others go to whichever worker is free."""
+    def run(self, requests: list[dict]) -> list[dict]:
+        """Responses in request order; each request goes to whichever worker is free.
+        (`call_on` pins a request to one worker.)"""
         if self._closed:
             raise NativeError("NativePool is closed")
         if not requests:
@@ -293,24 +292,15 @@ class NativePool:
                 reqs.append(d)
             results: list[dict | None] = [None] * len(reqs)
             errors: list[tuple[int, BaseException]] = []
-            n = len(self._workers)
-            pinned: list[list[int]] = [[] for _ in range(n)]
-            free: list[int] = []
-            for i in range(len(reqs)):
-                a = affinity[i] if affinity is not None else None
-                (pinned[a % n] if a is not None else free).append(i)
-            free.reverse()
-            for p in pinned:
-                p.reverse()
+            it = iter(range(len(reqs)))
             it_lock = threading.Lock()
 
             def feed(worker: _Worker) -> None:
-                mine = pinned[worker.index]
                 while True:
                     with it_lock:
                         if errors:
                             return
-                        i = mine.pop() if mine else (free.pop() if free else None)
+                        i = next(it, None)
                     if i is None:
                         return
                     try:
@@ -322,8 +312,7 @@ class NativePool:
                     del resp["id"]
                     results[i] = resp
 
-            active = [w for w in self._workers if pinned[w.index]] + \
-                [w for w in self._workers if not pinned[w.index]][: len(free)]
+            active = self._workers[: min(len(self._workers), len(reqs))]
             if len(active) == 1:
                 feed(active[0])
             else:
