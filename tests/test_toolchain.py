@@ -455,3 +455,42 @@ def test_missing_compiler_is_an_environment_error_naming_the_fix(tmp_path):
     p = toonflect("build", "--force", "--out", tmp_path / "o", env={"TOONFLECT_NATIVE": str(tmp_path / "nope")}, check=2)
     assert "toonflect-native not found" in p.stderr and "make setup" in p.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
+    """Seeded random damage (deleted, duplicated and replaced characters and lines) to real
+    stage files and includes: every failure is a `file:line: error:` line, never a crash."""
+    import random
+    rng = random.Random(1213)
+    (tmp_path / "inc").mkdir()
+    srcs = [ROOT / "shaders" / "toon" / "toon.frag", ROOT / "shaders" / "mirror" / "mirror.frag",
+            ROOT / "shaders" / "outline" / "outline_dilate.frag"]
+    files = []
+    for i in range(18):
+        src = srcs[i % len(srcs)]
+        text = src.read_text()
+        for _ in range(rng.randint(1, 4)):
+            pos = rng.randrange(len(text))
+            op = rng.choice(["del", "dup", "junk", "line"])
+            if op == "del":
+                text = text[:pos] + text[pos + rng.randint(1, 12):]
+            elif op == "dup":
+                text = text[:pos] + text[pos:pos + 20] + text[pos:]
+            elif op == "junk":
+                text = text[:pos] + rng.choice(["}", "{", ";;", "@", "#if 1", "\x00", "é", "#include \"x.glsl\""]) + text[pos:]
+            else:
+                lines = text.splitlines()
+                lines.insert(rng.randrange(len(lines)), rng.choice(["#version 450", "#endif", "uniform", "layout(set = 9)"]))
+                text = "\n".join(lines)
+        f = tmp_path / f"m{i:02d}_{src.name}"
+        f.write_text(text, encoding="utf-8")
+        files.append(f)
+    p = toonflect("compile", "-I", ROOT / "include", "-D", "TOON_OUTLINE=1", "-D", "MIRROR_HIGHLIGHT=1",
+                  "-D", "MIRROR_OUTLINE=1", "-D", "OUTLINE_RADIUS=2", *files, "--out", tmp_path / "out",
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")})
+    assert p.returncode in (0, 1), p.stderr
+    if p.returncode == 1:
+        errs = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith(" ")]   # indented: a tool's detail line
+        assert len(errs) >= 10, errs           # every damaged file is reported, not only the first
+        assert all(re.match(r"^\S+?(:\d+)?(:\d+)?: (error|warning): ", l) for l in errs), errs[:5]
+        assert not (tmp_path / "out").exists()

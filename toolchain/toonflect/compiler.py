@@ -122,7 +122,13 @@ class Compiler:
     def compile(self, units: list[Unit], targets: list[str]) -> list[StageResult]:
         results = []
         for u in units:
-            flat = flatten(u.source, u.include_dirs, u.defines)
+            try:
+                flat = flatten(u.source, u.include_dirs, u.defines)
+            except CompileError as e:       # an include problem: report it with every other error
+                r = StageResult(u, Flattened("", [u.source]), "")
+                r.errors.extend(e.diagnostics or [Diagnostic(display(u.source), None, None, str(e))])
+                results.append(r)
+                continue
             results.append(StageResult(u, flat, "sha256:" + hashlib.sha256(flat.text.encode()).hexdigest()))
         translated = [t for t in targets if t in TRANSLATED]
         todo = self._spirv_todo(results)
@@ -225,6 +231,8 @@ class Compiler:
         todo = {}
         self._fresh: dict[str, dict] = {}
         for r in results:
+            if r.errors:
+                continue
             k = self._spirv_key(r)
             if k not in todo and self.cache.get(k) is None:
                 todo[k] = r
