@@ -61,6 +61,35 @@ def bench(scene_name, rt_name, runs, tmp: Path):
     return out
 
 
+def radius_sweep(scene_name, runs, tmp: Path):
+    """Run time against error: the outline dilation with each radius variant, against the
+    widest (r8) as the reference image. The planner's choice (the smallest radius that covers
+    the widest outline) must cost no error; smaller ones are faster and wrong."""
+    from toonflect_harness import compare
+    rt = runtimes.RUNTIMES["vulkan-spirv"]
+    out = {}
+    for radius in ("r8", "r4", "r2"):
+        scene = resolve_scene(scene_name)
+        em = planner.emit(planner.decide(scene, radius=radius), planner.Manifest(TARGETS))
+        sdir = planner.write(em, tmp / scene_name / f"radius-{radius}" / "_script")
+        prepared = runtimes.prepare(rt, em.script, sdir, tmp / scene_name / f"radius-{radius}" / "rt", None, Cache(cache_dir()))
+        dil, frame, imgs = [], [], None
+        for _ in range(runs):
+            res = rt.module().execute(prepared)
+            imgs = res.images
+            for f in res.timings["frames"][1:] or res.timings["frames"]:
+                frame.append(f["frame_ms"])
+                dil += [p["gpu_ms"] for p in f["passes"] if p["name"].endswith("outline_dilate")]
+        out[radius] = {"dilate_gpu_ms": med(dil), "frame_ms": med(frame), "images": imgs}
+    ref = out["r8"]["images"]
+    for radius, x in out.items():
+        cs = [compare.compare(a, b) for a, b in zip(ref, x.pop("images"))]
+        x["flip_mean"] = max(c.flip_mean for c in cs)
+        x["pixels_differing"] = max(c.frac_over for c in cs)
+        x["chosen_by_planner"] = radius == planner.decide(resolve_scene(scene_name)).radius_variant
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5)
@@ -88,8 +117,17 @@ def main():
     for k, x in results.items():
         if k.split("/")[1].startswith("vulkan"):
             print(f"  {k}: " + ", ".join(f"{p} {v:.2f}" for p, v in x["skip"]["gpu_ms_per_pass"].items() if v is not None))
+    print("\nrun time against error: outline radius variants (vulkan-spirv), error against r8")
+    print(f"{'scene':16} {'radius':6} {'dilate gpu ms':>13} {'frame ms':>9} {'FLIP mean':>10} {'pixels off':>11} planner")
+    sweep = {}
+    with tempfile.TemporaryDirectory(prefix="toonflect-rsweep-") as tmp:
+        for s in scenes:
+            sweep[s] = radius_sweep(s, a.runs, Path(tmp))
+            for radius, x in sweep[s].items():
+                print(f"{s:16} {radius:6} {x['dilate_gpu_ms']:13.2f} {x['frame_ms']:9.2f} {x['flip_mean']:10.5f} "
+                      f"{100 * x['pixels_differing']:10.2f}% {'<- chosen' if x['chosen_by_planner'] else ''}")
     if a.json:
-        a.json.write_text(json.dumps(results, indent=1))
+        a.json.write_text(json.dumps({"runtimes": results, "radius_sweep": sweep}, indent=1))
 
 
 if __name__ == "__main__":

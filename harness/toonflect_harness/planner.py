@@ -184,11 +184,16 @@ def view_proj(scene: Scene, frame: int, mirror: SceneObject | None = None):
     return proj @ mview, (r @ np.array([*eye, 1.0]))[:3], mview
 
 
-def decide(scene: Scene, skip: bool = True) -> Plan:
+def decide(scene: Scene, skip: bool = True, radius: str | None = None) -> Plan:
+    """`radius` forces an outline radius variant (r2, r4, r8): the run-time-against-error
+    benchmark uses it; a radius below the widest outline clamps those outlines."""
     params = _check_params(scene)
     widths = [params[o.name]["outline_width"] for o in scene.objects]
     any_outline = any(w > 0 for w in widths)
-    if skip:
+    if radius is not None:
+        if radius not in OUTLINE_RADII:
+            raise PlanError(f"outline radius {radius!r}: not one of {', '.join(OUTLINE_RADII)}")
+    elif skip:
         need = max(widths, default=0)
         radius = next((n for n, r in sorted(OUTLINE_RADII.items(), key=lambda kv: kv[1]) if r >= need), MAX_RADIUS_VARIANT)
     else:
