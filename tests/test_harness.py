@@ -242,3 +242,11 @@ def test_a_gltf_asset_renders_the_same_everywhere(tmp_path):
     for rt in ("gles-glsl300es", "wgpu-wgsl"):
         for a, b in zip(run.images["vulkan-spirv"], run.images[rt]):
             assert np.array_equal(a, b), rt
+
+
+def test_forced_outline_radius_for_the_error_benchmark():
+    sc = resolve_scene("toon-basics")
+    assert planner.decide(sc, radius="r2").radius_variant == "r2"
+    assert planner.decide(sc).radius_variant == "r4"
+    with pytest.raises(planner.PlanError, match="not one of"):
+        planner.decide(sc, radius="r3")
