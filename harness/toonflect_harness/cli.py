@@ -61,11 +61,13 @@ def register(cli):
     @_scene_errors
     def render(scenes, runtime_specs, out, no_skip, validation, device):
         """Render scenes to DIR/<scene>/<runtime>/<frame>.png with per-pass timings."""
+        from toonflect.native import NativePool
         from .render import render_scene
         failed = False
+        pool = NativePool()            # shared by every scene's round trips
         for spec in _scenes(scenes):
             run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
-                               log=lambda m: click.echo(m, err=True), device=device)
+                               log=lambda m: click.echo(m, err=True), device=device, pool=pool)
             sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
             nv = sum(len(v) for v in run.plan_summary["variants"].values())
             vs = sum(len(v) for v in run.plan_summary["variants_skipped"].values())
@@ -73,6 +75,7 @@ def register(cli):
                        f"{len(run.plan_summary['frames'])} frames; {nv} variants used, {vs} of the pack's skipped "
                        f"(see {Path(out) / run.scene / 'plan.json'})")
             failed |= bool(run.errors)
+        pool.close()
         sys.exit(1 if failed else 0)
 
     @cli.command()

@@ -40,7 +40,6 @@ failure carries the info log and the file.
 from __future__ import annotations
 
 import ctypes
-import json
 import os
 import re
 import time
@@ -48,6 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import framescript
 from .result import ExecutorError, Result
 
 GLSL_VARIANTS = ("glsl300es", "glsl310es")
@@ -300,12 +300,7 @@ class _GlesRun:
         if glsl not in GLSL_VARIANTS:
             raise ExecutorError(f"gles: glsl must be one of {GLSL_VARIANTS}, not {glsl!r}")
         self.dir = Path(script_dir)
-        try:
-            self.fs = json.loads((self.dir / "frame.json").read_text())
-        except (OSError, ValueError) as e:
-            raise ExecutorError(f"gles: cannot read {self.dir / 'frame.json'}: {e}") from e
-        if self.fs.get("version") != 1:
-            raise ExecutorError(f"gles: FrameScript version {self.fs.get('version')!r} is not 1")
+        self.fs = framescript.load(self.dir, "gles")
         self.glsl = glsl
         self.validation = validation
         self.messages: list[str] = []
@@ -317,11 +312,7 @@ class _GlesRun:
 
     # --- helpers
     def blob(self, rel) -> bytes:
-        p = self.dir / rel
-        try:
-            return p.read_bytes()
-        except OSError as e:
-            raise ExecutorError(f"gles: cannot read blob {p}: {e}") from e
+        return framescript.blob(self.dir, rel, "gles")
 
     def check(self, what: str):
         err = self.gl.glGetError()
@@ -434,21 +425,7 @@ class _GlesRun:
 
     # --- programs
     def module(self, key):
-        mods = self.fs.get("shader_modules", {})
-        if key not in mods:
-            raise ExecutorError(f"gles: unknown shader module {key!r}")
-        m = mods[key]
-        entry = m.get(self.glsl)
-        if not entry:
-            raise ExecutorError(f"gles: shader module {key!r} has no {self.glsl!r} entry")
-        path = Path(entry["path"])
-        if not path.is_absolute():
-            path = self.dir / path
-        try:
-            src = path.read_text()
-        except OSError as e:
-            raise ExecutorError(f"gles: cannot read shader {path}: {e}") from e
-        return m, entry, path, src
+        return framescript.module_text(self.fs, self.dir, key, self.glsl, "gles")
 
     def compile(self, key, cache):
         if key in cache:

@@ -37,7 +37,6 @@ validation is always on: an invalid call raises, and becomes an ExecutorError na
 """
 from __future__ import annotations
 
-import json
 import logging
 import struct
 import time
@@ -45,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import framescript
 from .result import ExecutorError, Result
 
 TEX_FORMATS = {   # FrameScript format -> (bytes per texel, sample type)
@@ -123,12 +123,7 @@ class _WgpuRun:
     def __init__(self, script_dir: Path, device: str | None, validation: bool):
         self.wgpu = _wgpu()
         self.dir = Path(script_dir)
-        try:
-            self.fs = json.loads((self.dir / "frame.json").read_text())
-        except (OSError, ValueError) as e:
-            raise ExecutorError(f"wgpu: cannot read {self.dir / 'frame.json'}: {e}") from e
-        if self.fs.get("version") != 1:
-            raise ExecutorError(f"wgpu: FrameScript version {self.fs.get('version')!r} is not 1")
+        self.fs = framescript.load(self.dir, "wgpu")
         self.validation = validation
         self.adapter = _pick_adapter(device)
         features = []
@@ -147,11 +142,7 @@ class _WgpuRun:
 
     # --- helpers
     def blob(self, rel) -> bytes:
-        p = self.dir / rel
-        try:
-            return p.read_bytes()
-        except OSError as e:
-            raise ExecutorError(f"wgpu: cannot read blob {p}: {e}") from e
+        return framescript.blob(self.dir, rel, "wgpu")
 
     def call(self, what, fn, *a, **kw):
         """Run one wgpu call; a raised wgpu error becomes an ExecutorError naming the call."""
@@ -316,19 +307,7 @@ class _WgpuRun:
     def shader(self, key):
         if key in self.modules:
             return self.modules[key]
-        mods = self.fs.get("shader_modules", {})
-        if key not in mods:
-            raise ExecutorError(f"wgpu: unknown shader module {key!r}")
-        entry = mods[key].get("wgsl")
-        if not entry:
-            raise ExecutorError(f"wgpu: shader module {key!r} has no 'wgsl' entry")
-        path = Path(entry["path"])
-        if not path.is_absolute():
-            path = self.dir / path
-        try:
-            code = path.read_text()
-        except OSError as e:
-            raise ExecutorError(f"wgpu: cannot read shader {path}: {e}") from e
+        _, entry, path, code = framescript.module_text(self.fs, self.dir, key, "wgsl", "wgpu")
         mod = self.call(f"creating shader module {key!r} ({path})", self.device.create_shader_module,
                         label=key, code=code)
         self.modules[key] = (mod, entry.get("entry", "main"), path)

@@ -103,9 +103,11 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
     names = list(runtime_names)
     if runtimes.REFERENCE not in names:
         names = [runtimes.REFERENCE] + names
+    from toonflect.native import NativePool
+    pool = NativePool()        # one pool for every scene's round trips (processes start on a cache miss only)
     for spec in scene_specs:
         log(f"{spec}: rendering on {len(names)} runtimes")
-        run = render_scene(spec, names, out, skip=skip, validation=validation, log=log)
+        run = render_scene(spec, names, out, skip=skip, validation=validation, log=log, pool=pool)
         runs.append(run)
         ref = run.images.get(runtimes.REFERENCE)
         for i, img in enumerate(ref or []):
@@ -152,6 +154,7 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
                 checks.append(Check(run.scene, rt, i, "golden", c.metrics(), c.failures(lim),
                                     {"expected": f"img/{tag}.golden.png", "actual": f"img/{tag}.actual.png",
                                      "difference": f"img/{tag}.vs-golden.png"}))
+    pool.close()               # (on an exception NativePool.__del__ closes it)
     write_report(report_dir, runs, checks, runtime_names)
     ok = all(not c.failures for c in checks)
     return ok, checks
