@@ -1,0 +1,98 @@
+struct ObjectUniforms {
+    row_major float4x4 model;
+    row_major float4x4 normal_matrix;
+    float4 color;
+    uint4 outline;
+};
+
+struct FrameUniforms {
+    row_major float4x4 view_proj;
+    row_major float4x4 view;
+    float4 camera_pos;
+    float4 light_dir;
+    float4 light_color;
+    float4 viewport;
+};
+
+struct gl_PerVertex {
+    float4 gl_Position : SV_Position;
+    float gl_PointSize;
+    float gl_ClipDistance[1];
+    float gl_CullDistance[1];
+    int _end_pad_0;
+};
+
+struct VertexOutput {
+    float4 member : LOC0;
+    float3 member_1 : LOC1;
+    float4 gl_Position : SV_Position;
+};
+
+gl_PerVertex Constructgl_PerVertex(float4 arg0, float arg1, float arg2[1], float arg3[1]) {
+    gl_PerVertex ret = (gl_PerVertex)0;
+    ret.gl_Position = arg0;
+    ret.gl_PointSize = arg1;
+    ret.gl_ClipDistance = arg2;
+    ret.gl_CullDistance = arg3;
+    return ret;
+}
+
+typedef float ret_ZeroValuearray1_float_[1];
+ret_ZeroValuearray1_float_ ZeroValuearray1_float_() {
+    return (float[1])0;
+}
+
+cbuffer object : register(b0, space1) { ObjectUniforms object; }
+static float3 in_position_1 = (float3)0;
+cbuffer frame : register(b0) { FrameUniforms frame; }
+static float4 v_clip = (float4)0;
+static float3 v_world = (float3)0;
+static gl_PerVertex unnamed = Constructgl_PerVertex(float4(0.0, 0.0, 0.0, 1.0), 1.0, ZeroValuearray1_float_(), ZeroValuearray1_float_());
+
+struct VertexOutput_main {
+    float4 member : LOC0;
+    float3 member_1 : LOC1;
+    float4 gl_Position : SV_Position;
+};
+
+void main_1()
+{
+    float4 world = (float4)0;
+    float4 clip_ = (float4)0;
+
+    float4x4 _e12 = object.model;
+    float3 _e13 = in_position_1;
+    world = mul(float4(_e13.x, _e13.y, _e13.z, 1.0), _e12);
+    float4x4 _e20 = frame.view_proj;
+    float4 _e21 = world;
+    clip_ = mul(_e21, _e20);
+    float4 _e23 = clip_;
+    v_clip = _e23;
+    float4 _e24 = world;
+    v_world = _e24.xyz;
+    float4 _e26 = clip_;
+    unnamed.gl_Position = _e26;
+    return;
+}
+
+VertexOutput ConstructVertexOutput(float4 arg0, float3 arg1, float4 arg2) {
+    VertexOutput ret = (VertexOutput)0;
+    ret.member = arg0;
+    ret.member_1 = arg1;
+    ret.gl_Position = arg2;
+    return ret;
+}
+
+VertexOutput_main main(float3 in_position : LOC0)
+{
+    in_position_1 = in_position;
+    main_1();
+    float _e7 = unnamed.gl_Position.y;
+    unnamed.gl_Position.y = -(_e7);
+    float4 _e9 = v_clip;
+    float3 _e10 = v_world;
+    float4 _e11 = unnamed.gl_Position;
+    const VertexOutput vertexoutput = ConstructVertexOutput(_e9, _e10, _e11);
+    const VertexOutput_main vertexoutput_1 = { vertexoutput.member, vertexoutput.member_1, vertexoutput.gl_Position };
+    return vertexoutput_1;
+}
