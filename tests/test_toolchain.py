@@ -302,7 +302,9 @@ def test_features_select_variants_and_report_skipped(tmp_path):
     assert list(m["techniques"]["toon"]["variants"]) == ["outline-on"]
     assert list(m["techniques"]["outline"]["variants"]) == ["radius-r2"]
     assert sorted(m["techniques"]["mirror"]["variants"]) == ["highlight-off_outline-on", "highlight-on_outline-on"]
-    assert rep["variants_skipped"] == 1 + 2 + 2
+    assert list(m["techniques"]["curved_mirror"]["variants"]) == ["outline-on"]
+    assert list(m["techniques"]["water"]["variants"]) == ["outline-on"]
+    assert rep["variants_skipped"] == 1 + 2 + 2 + 1 + 1   # toon, outline, mirror, curved_mirror, water
 
 
 def test_scene_builds_only_the_variants_it_uses(tmp_path):
