@@ -50,6 +50,12 @@ def test_the_core_names_no_technique():
     assert not hits, hits
 
 
+def test_every_shader_folder_that_draws_has_a_technique_module():
+    for d in sorted((ROOT / "shaders").iterdir()):
+        if d.is_dir():
+            assert d.name in techniques.REGISTRY, f"shaders/{d.name} has no harness/toonflect_harness/techniques/{d.name}.py"
+
+
 def _n(name, **kw):
     return Node(name, **kw)
 

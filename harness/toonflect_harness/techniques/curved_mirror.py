@@ -1,0 +1,113 @@
+"""curved_mirror: curved perfect mirrors and curved partial reflectors, Diepstraten & Ertl
+section 2, types I (curved) and II (curved) (shaders/curved_mirror/).
+
+No cube map (the paper finds it too distorted for toon style): the reflection is rendered
+like a planar mirror's, from the main camera mirrored in one plane, with a much wider field
+of view (`fov_deg`). The plane is the side of the object's bounding box that faces the viewer:
+the principal-axis choice of shear-warp [LL94], i.e. of the six faces of the object's
+(oriented) box the one whose outward normal is most aligned with the direction from the box
+centre to the eye. It switches as the camera moves. Each vertex is projected onto that plane
+and looked up in the reflection with the virtual camera's matrix. The curvature highlight is
+an N x 1 ramp looked up with N.V + `highlight_offset`: a band at small N.V marks the
+silhouette region (the paper's "simple trick"). `reflectivity` < 1 mixes in the surface
+colour (type II curved keeps the highlight).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import reflect, textures, xform
+from ..emit import pack
+from ._objects import object_block
+from ..technique import Draw, Param, Technique
+
+MAX_OUTLINE_WIDTH = 8
+DEFAULT_FOV_DEG = 120.0
+
+
+def box_faces(scene, obj, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The six faces of the object's bounding box in world space: (unit outward normal, centre),
+    in the order +x, -x, +y, -y, +z, -z of object space."""
+    model = scene.model(obj, frame)
+    mesh = scene.mesh(obj)
+    nm = xform.normal_matrix(model)[:3, :3]
+    half = mesh.extent / 2.0
+    out = []
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            e = np.zeros(3)
+            e[axis] = sign
+            n = nm @ e
+            n = n / np.linalg.norm(n)
+            c = (model @ np.array([*(mesh.center + e * half), 1.0]))[:3]
+            out.append((n, c))
+    return out
+
+
+def facing_face(scene, obj, frame: int, eye: np.ndarray) -> int:
+    """Index (into box_faces) of the face most aligned with the direction to the eye. An eye at
+    the box centre (no direction) takes the first face."""
+    model = scene.model(obj, frame)
+    centre = (model @ np.array([*scene.mesh(obj).center, 1.0]))[:3]
+    d = np.asarray(eye, dtype=np.float64) - centre
+    ln = float(np.linalg.norm(d))
+    if not ln > 1e-12:
+        return 0
+    d = d / ln
+    scores = [float(n @ d) for n, _ in box_faces(scene, obj, frame)]
+    return int(np.argmax(scores))
+
+
+def reflection_plane(scene, obj, frame: int, eye) -> np.ndarray:
+    n, c = box_faces(scene, obj, frame)[facing_face(scene, obj, frame, eye)]
+    return xform.plane(n, c)
+
+
+class CurvedMirror(Technique):
+    name = "curved_mirror"
+    reflected = False
+    summary = "Curved mirror: a wide-angle planar-style reflection on the facing box side, plus an N.V highlight ramp."
+    params = (
+        Param("color", "rgb", (0.2, 0.2, 0.25), "surface colour (seen where reflectivity < 1)"),
+        Param("reflectivity", "float", 1.0, "1: perfect curved mirror (type I); below 1 mixes with the colour (type II)", 0.0, 1.0),
+        Param("fov_deg", "float", DEFAULT_FOV_DEG, "vertical field of view of the virtual camera, degrees", 10.0, 170.0),
+        Param("highlight_ramp", "texture", doc="a name from [textures]: the N x 1 curvature highlight ramp (red channel), "
+                                               "e.g. generate = \"band\""),
+        Param("highlight_offset", "float", 0.0, "added to N.V before the ramp lookup: moves the highlight over the object", -1.0, 1.0),
+        Param("highlight_color", "rgb", (1.0, 1.0, 1.0), "colour of the curvature highlight"),
+        Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, MAX_OUTLINE_WIDTH),
+        Param("reflection_scale", "float", 1.0, "resolution of the reflection texture, relative to the frame", 0.05, 1.0),
+    )
+
+    def views(self, ctx, obj, p, view):
+        plane = reflection_plane(ctx.scene, obj, ctx.frame, view.eye)
+        return [reflect.reflection_view(ctx, name=f"reflect.{obj.name}", camera=obj.name,
+                                        texture=f"reflection.{obj.name}", plane=plane, by=obj.name,
+                                        clear=[*ctx.scene.background, 1.0], scale=p["reflection_scale"],
+                                        fov_y_deg=p["fov_deg"])]
+
+    def draw(self, ctx, obj, p, view):
+        variant = f"outline-{'on' if view.has_target('ids') else 'off'}"
+        rview = ctx.views[f"reflect.{obj.name}"]
+
+        def build(ec, fi):
+            st = ec.manifest.stage(self.name, variant, "curved_mirror.frag")
+            pl = ec.pipeline(self.name, variant, "surface", view.formats(), view.mirrored)
+            ramp = ec.static_texture(f"tex.{p['highlight_ramp']}",
+                                     lambda: textures.load(ctx.scene.textures[p["highlight_ramp"]]))
+            block = pack(st, 1, 1, {"reflect_view_proj": rview.view_proj, "plane": rview.clip_plane,
+                                    "highlight": [*p["highlight_color"], p["highlight_offset"]],
+                                    "surface": [p["reflectivity"], 0.0, 0.0, 0.0]})
+            return ec.mesh_draw(obj, pl, [
+                {"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": ec.camera_block(view)},
+                {"set": 1, "binding": 0, "kind": "uniform_buffer",
+                 "resource": object_block(ec, obj, st, p["color"], p["outline_width"])},
+                {"set": 1, "binding": 1, "kind": "uniform_buffer", "resource": ec.frame_buffer(f"curved.{obj.name}", block)},
+                {"set": 1, "binding": 2, "kind": "texture", "resource": rview.color},
+                {"set": 1, "binding": 3, "kind": "sampler", "resource": "nearest_clamp"},
+                {"set": 1, "binding": 4, "kind": "texture", "resource": ramp},
+                {"set": 1, "binding": 5, "kind": "sampler", "resource": "nearest_clamp"}])
+        return Draw(obj, self.name, variant, build, reads=(rview.color,))
+
+
+TECHNIQUE = CurvedMirror()
