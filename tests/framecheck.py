@@ -1,0 +1,142 @@
+"""Test helpers: edit a canonical scene, render it on the reference runtime with intermediate
+targets read back, and evaluate the paper's rules in NumPy over those buffers.
+
+    path = scene_variant("water", tmp_path, lambda d: obj(d, "pond")["params"].update(amplitude=0.0))
+    fr = render_reference(path, readback=["ids", "mask", "reflection.pond"])
+    fr.images[0], fr.readbacks[0]["ids"], fr.plan, fr.script
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "toolchain")]
+from toonflect_harness import planner, runtimes        # noqa: E402
+from toonflect_harness.scenes import resolve_scene      # noqa: E402
+
+
+# ------------------------------------------------------------------------- scene editing
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        if isinstance(v, float) and not math.isfinite(v):
+            return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k} = {_value(x)}" for k, x in v.items()) + "}"
+    raise TypeError(type(v))
+
+
+def dump_scene(d: dict) -> str:
+    """TOML text of a scene table (the shapes docs/scenes.md uses)."""
+    out = [f"{k} = {_value(v)}" for k, v in d.items() if not isinstance(v, (dict, list)) or
+           (isinstance(v, list) and not (v and isinstance(v[0], dict)))]
+    for k, v in d.items():
+        if isinstance(v, dict):
+            if v and all(isinstance(x, dict) for x in v.values()):          # [ramps.name]
+                for n, sub in v.items():
+                    out.append(f"\n[{k}.{n}]")
+                    out += [f"{a} = {_value(b)}" for a, b in sub.items()]
+            else:
+                out.append(f"\n[{k}]")
+                for a, b in v.items():
+                    if isinstance(b, list) and b and isinstance(b[0], dict):   # [[camera.keys]]
+                        continue
+                    out.append(f"{a} = {_value(b)}")
+                for a, b in v.items():
+                    if isinstance(b, list) and b and isinstance(b[0], dict):
+                        for item in b:
+                            out.append(f"\n[[{k}.{a}]]")
+                            out += [f"{x} = {_value(y)}" for x, y in item.items()]
+        elif isinstance(v, list) and v and isinstance(v[0], dict):            # [[objects]]
+            for item in v:
+                out.append(f"\n[[{k}]]")
+                out += [f"{a} = {_value(b)}" for a, b in item.items()]
+    return "\n".join(out) + "\n"
+
+
+def scene_data(name: str) -> dict:
+    return tomllib.loads((ROOT / "harness" / "scenes" / f"{name}.toml").read_text())
+
+
+def obj(d: dict, name: str) -> dict:
+    return next(o for o in d["objects"] if o["name"] == name)
+
+
+def scene_variant(name: str, tmp_path: Path, edit=None, as_name: str | None = None) -> Path:
+    """A copy of canonical scene `name` with `edit(data)` applied, written under tmp_path."""
+    d = scene_data(name)
+    if edit is not None:
+        edit(d)
+    if as_name:
+        d["name"] = as_name
+    p = Path(tmp_path) / f"{d['name']}.toml"
+    p.write_text(dump_scene(d))
+    return p
+
+
+def cameras(d: dict, poses: list[tuple[list, list]]) -> None:
+    """Replace the camera path by one key per frame."""
+    d["frames"] = len(poses)
+    d["camera"]["keys"] = [{"frame": i, "position": list(map(float, p)), "target": list(map(float, t))}
+                           for i, (p, t) in enumerate(poses)]
+
+
+# ------------------------------------------------------------------------- rendering
+@dataclass
+class Frames:
+    plan: planner.Plan
+    script: dict
+    blobs: dict
+    images: list[np.ndarray]
+    readbacks: list[dict]
+
+
+def render_reference(scene, tmp_path: Path, readback=(), skip: bool = True) -> Frames:
+    """Render on vulkan-spirv with validation; `readback` textures come back per frame."""
+    sc = resolve_scene(str(scene))
+    plan = planner.decide(sc, skip=skip)
+    em = planner.emit(plan, planner.Manifest(ROOT / "targets"))
+    for f in em.script["frames"]:
+        f["readback"] = [r for r in readback if r in em.script["textures"]]
+    d = planner.write(em, Path(tmp_path) / "script")
+    rt = runtimes.RUNTIMES[runtimes.REFERENCE]
+    prepared = runtimes.prepare(rt, em.script, d, Path(tmp_path) / "prepared")
+    res = rt.module().execute(prepared, validation=True, **rt.kwargs)
+    assert res.validation_messages == [], res.validation_messages[:3]
+    return Frames(plan, em.script, em.blobs, res.images, res.readbacks)
+
+
+def uniform_floats_finite(fr: Frames) -> bool:
+    """Every uniform blob of the script, read as float32, holds no NaN or Inf."""
+    names = {n for n, b in fr.script["buffers"].items() if b["usage"] == "uniform"}
+    rels = {fr.script["buffers"][n]["data"] for n in names if fr.script["buffers"][n]["data"]}
+    rels |= {rel for f in fr.script["frames"] for n, rel in f["buffers"].items() if n in names}
+    return all(np.all(np.isfinite(np.frombuffer(fr.blobs[r], dtype="<f4"))) for r in rels)
+
+
+def pixel_rays(view_proj: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """(origin, unit direction) per pixel centre, H x W x 3, for a Vulkan clip-space camera."""
+    w, h = size
+    x = (np.arange(w) + 0.5) / w * 2 - 1
+    y = (np.arange(h) + 0.5) / h * 2 - 1
+    X, Y = np.meshgrid(x, y)
+    inv = np.linalg.inv(view_proj)
+    def unproject(z):
+        p = np.stack([X, Y, np.full_like(X, z), np.ones_like(X)], -1) @ inv.T
+        return p[..., :3] / p[..., 3:4]
+    a, b = unproject(0.0), unproject(1.0)
+    d = b - a
+    return a, d / np.linalg.norm(d, axis=-1, keepdims=True)
