@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import reflect, textures, xform
 from ..emit import pack
-from ._objects import object_block
+from ._objects import reflector_bindings
 from ..technique import Draw, Param, Technique
 
 MAX_OUTLINE_WIDTH = 8
@@ -98,15 +98,9 @@ class CurvedMirror(Technique):
             block = pack(st, 1, 1, {"reflect_view_proj": rview.view_proj, "plane": rview.clip_plane,
                                     "highlight": [*p["highlight_color"], p["highlight_offset"]],
                                     "surface": [p["reflectivity"], 0.0, 0.0, 0.0]})
-            return ec.mesh_draw(obj, pl, [
-                {"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": ec.camera_block(view)},
-                {"set": 1, "binding": 0, "kind": "uniform_buffer",
-                 "resource": object_block(ec, obj, st, p["color"], p["outline_width"])},
-                {"set": 1, "binding": 1, "kind": "uniform_buffer", "resource": ec.frame_buffer(f"curved.{obj.name}", block)},
-                {"set": 1, "binding": 2, "kind": "texture", "resource": rview.color},
-                {"set": 1, "binding": 3, "kind": "sampler", "resource": "nearest_clamp"},
-                {"set": 1, "binding": 4, "kind": "texture", "resource": ramp},
-                {"set": 1, "binding": 5, "kind": "sampler", "resource": "nearest_clamp"}])
+            return ec.mesh_draw(obj, pl, reflector_bindings(ec, view, obj, st, p["color"], p["outline_width"],
+                                                            (f"curved.{obj.name}", block), rview.color,
+                                                            (ramp, "nearest_clamp")))
         return Draw(obj, self.name, variant, build, reads=(rview.color,))
 
 

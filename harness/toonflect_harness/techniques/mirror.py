@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import reflect, textures, xform
-from ._objects import object_block
+from ._objects import reflector_bindings
 from ..technique import Draw, Param, PlanError, Technique
 
 MAX_OUTLINE_WIDTH = 8
@@ -60,17 +60,12 @@ class Mirror(Technique):
         def build(ec, fi):
             st = ec.manifest.stage(self.name, variant, "mirror.frag")
             pl = ec.pipeline(self.name, variant, "surface", view.formats(), view.mirrored)
-            binds = [{"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": ec.camera_block(view)},
-                     {"set": 1, "binding": 0, "kind": "uniform_buffer",
-                      "resource": object_block(ec, obj, st, p["color"], p["outline_width"])},
-                     {"set": 1, "binding": 1, "kind": "uniform_buffer",
-                      "resource": ec.frame_buffer(f"mirror.{obj.name}", mirror_block(st, ctx.scene, obj, fi, p))},
-                     {"set": 1, "binding": 2, "kind": "texture", "resource": texture},
-                     {"set": 1, "binding": 3, "kind": "sampler", "resource": "nearest_clamp"}]
+            extra = None
             if p["highlight"]:
-                tex = ec.static_texture(f"tex.{p['streaks']}", lambda: textures.load(ctx.scene.textures[p["streaks"]]))
-                binds += [{"set": 1, "binding": 4, "kind": "texture", "resource": tex},
-                          {"set": 1, "binding": 5, "kind": "sampler", "resource": "nearest_repeat"}]
+                extra = (ec.static_texture(f"tex.{p['streaks']}", lambda: textures.load(ctx.scene.textures[p["streaks"]])),
+                         "nearest_repeat")
+            binds = reflector_bindings(ec, view, obj, st, p["color"], p["outline_width"],
+                                       (f"mirror.{obj.name}", mirror_block(st, ctx.scene, obj, fi, p)), texture, extra)
             return ec.mesh_draw(obj, pl, binds)
         return Draw(obj, self.name, variant, build, reads=(texture,))
 

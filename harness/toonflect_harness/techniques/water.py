@@ -14,7 +14,7 @@ import math
 
 from .. import reflect, textures, xform
 from ..emit import pack
-from ._objects import object_block
+from ._objects import reflector_bindings
 from ..technique import Draw, Param, PlanError, Technique
 
 MAX_OUTLINE_WIDTH = 8
@@ -66,15 +66,9 @@ class Water(Technique):
             sx, sy = (math.fmod(fi * p["speed"] * d, 1.0) for d in SCROLL_DIRECTION)
             block = pack(st, 1, 1, {"water_color": [*p["water_color"], 1.0], "shadow_color": [*p["shadow_color"], 1.0],
                                     "displacement": [p["amplitude"], p["scale"], sx, sy]})
-            return ec.mesh_draw(obj, pl, [
-                {"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": ec.camera_block(view)},
-                {"set": 1, "binding": 0, "kind": "uniform_buffer",
-                 "resource": object_block(ec, obj, st, p["water_color"], p["outline_width"])},
-                {"set": 1, "binding": 1, "kind": "uniform_buffer", "resource": ec.frame_buffer(f"water.{obj.name}", block)},
-                {"set": 1, "binding": 2, "kind": "texture", "resource": rview.color},
-                {"set": 1, "binding": 3, "kind": "sampler", "resource": "nearest_clamp"},
-                {"set": 1, "binding": 4, "kind": "texture", "resource": disp},
-                {"set": 1, "binding": 5, "kind": "sampler", "resource": "nearest_repeat"}])
+            return ec.mesh_draw(obj, pl, reflector_bindings(ec, view, obj, st, p["water_color"], p["outline_width"],
+                                                            (f"water.{obj.name}", block), rview.color,
+                                                            (disp, "nearest_repeat")))
         return Draw(obj, self.name, variant, build, reads=(rview.color,))
 
 
