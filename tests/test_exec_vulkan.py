@@ -76,15 +76,29 @@ def write_script(tmp_path: Path, script: dict, blobs: dict) -> Path:
 
 
 def run(script_dir: Path):
-    """Execute with validation (no message allowed) and without (same images)."""
+    """Execute with validation (no message allowed) and without (same images, same
+    readbacks); one image and one readback dict per frame of the script."""
     checked = exec_vulkan.execute(script_dir, validation=True)
     assert checked.validation_messages == [], "\n".join(checked.validation_messages)
     plain = exec_vulkan.execute(script_dir)
     assert plain.validation_messages == []
-    assert len(plain.images) == len(checked.images)
+    frames = len(json.loads((script_dir / "frame.json").read_text())["frames"])
+    assert len(plain.images) == len(checked.images) == frames
+    assert len(plain.readbacks) == len(checked.readbacks) == frames
     for a, b in zip(plain.images, checked.images):
         assert np.array_equal(a, b), "validation on/off gave different images"
+    for a, b in zip(plain.readbacks, checked.readbacks):
+        assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a), \
+            "validation on/off gave different readbacks"
     return plain
+
+
+def edit(script_dir: Path, fn) -> Path:
+    """Apply fn to the script's frame.json in place."""
+    script = json.loads((script_dir / "frame.json").read_text())
+    fn(script)
+    (script_dir / "frame.json").write_text(json.dumps(script))
+    return script_dir
 
 
 def px(x_ndc: float, size: int) -> int:
@@ -223,6 +237,7 @@ def test_deterministic_and_timed(tmp_path, spirv):
     script_dir = depth_script(tmp_path, spirv)
     first = exec_vulkan.execute(script_dir)
     second = exec_vulkan.execute(script_dir)
+    assert len(first.images) == len(second.images) == 2
     for a, b in zip(first.images, second.images):
         assert np.array_equal(a, b)
     assert "llvmpipe" in first.device
@@ -240,7 +255,12 @@ def test_deterministic_and_timed(tmp_path, spirv):
 # ---------------------------------------------------------------------------------------------
 # 2. MRT rgba8 + rg32uint, then a full-screen pass reading the uint target with texelFetch
 # ---------------------------------------------------------------------------------------------
-def test_mrt_uint_ids_resolved_by_fullscreen_pass(tmp_path, spirv):
+MRT_QUADS = (((-1.0, 0.0, -1.0, 0.0), 1), ((0.25, 0.75, 0.0, 0.5), 2))   # NDC rect, object id
+
+
+def mrt_script(tmp_path, spirv, extra_frame0=None) -> Path:
+    """Two quads into rgba8 + rg32uint (id, pixel column), then a full-screen pass resolving
+    the ids; frame 1 has no passes. `extra_frame0` is merged into frame 0."""
     rows = []
     for corners in (quad(-1.0, 0.0, -1.0, 0.0, 1), quad(0.25, 0.75, 0.0, 0.5, 2)):
         rows += [(x, y, i) for x, y, i in corners]
@@ -282,11 +302,15 @@ def test_mrt_uint_ids_resolved_by_fullscreen_pass(tmp_path, spirv):
             # A frame without passes: textures persist, so this reads back frame 0's colour.
             {"buffers": {}, "passes": [], "output": "mrt_color"}],
     }
-    result = run(write_script(tmp_path, script, {"blobs/v.bin": vertices,
-                                                 "blobs/i.bin": indices}))
+    script["frames"][0].update(extra_frame0 or {})
+    return write_script(tmp_path, script, {"blobs/v.bin": vertices, "blobs/i.bin": indices})
+
+
+def test_mrt_uint_ids_resolved_by_fullscreen_pass(tmp_path, spirv):
+    result = run(mrt_script(tmp_path, spirv))
     column = np.arange(W, dtype=np.uint8)[None, :]
     want = solid((7 * 30, 1000 & 255, 0, 255))                  # the integer clear value
-    for (x0, x1, y0, y1), obj in (((-1.0, 0.0, -1.0, 0.0), 1), ((0.25, 0.75, 0.0, 0.5), 2)):
+    for (x0, x1, y0, y1), obj in MRT_QUADS:
         ys, xs = slice(px(y0, H), px(y1, H)), slice(px(x0, W), px(x1, W))
         want[ys, xs, 0] = obj * 30
         want[ys, xs, 1] = np.broadcast_to(column[:, xs], want[ys, xs, 1].shape)
@@ -296,6 +320,59 @@ def test_mrt_uint_ids_resolved_by_fullscreen_pass(tmp_path, spirv):
     fill(want, 0.25, 0.75, 0.0, 0.5, (102, 153, 0, 255))
     assert_image(result.images[1], want)
     assert [p["name"] for p in result.timings["frames"][0]["passes"]] == ["ids", "resolve"]
+
+
+def test_readback_of_intermediate_targets(tmp_path, spirv):
+    """Frame 0 lists the id target (rg32uint), the MRT colour (rgba8) and an r32uint target
+    that only a clear writes in "readback"; frame 1 lists none. The output images are those
+    of the same script without readback."""
+    key = 0xDEADBEEF                                  # all 32 bits of the r32uint clear survive
+
+    def add(s):
+        s["textures"]["count"] = {"width": W, "height": H, "format": "r32uint", "data": None,
+                                  "sampled": False, "render_target": True}
+        s["frames"][0]["passes"].append({"name": "count", "depth": None, "draws": [],
+                                         "color": [{"texture": "count", "clear": [key, 0, 0, 0]}]})
+        s["frames"][0]["readback"] = ["ids", "mrt_color", "count"]
+
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    result = run(edit(mrt_script(tmp_path / "a", spirv), add))
+    plain = run(mrt_script(tmp_path / "b", spirv))
+    for a, b in zip(result.images, plain.images):
+        assert_image(a, b)
+    rb0, rb1 = result.readbacks
+    assert list(rb0) == ["ids", "mrt_color", "count"] and rb1 == {}
+    ids, color, count = rb0["ids"], rb0["mrt_color"], rb0["count"]
+    assert ids.shape == (H, W, 2) and ids.dtype == np.uint32
+    assert color.shape == (H, W, 4) and color.dtype == np.uint8
+    assert count.shape == (H, W) and count.dtype == np.uint32
+    want_ids = np.empty((H, W, 2), np.uint32)
+    want_ids[:] = (7, 1000)                                          # the clear value
+    want_color = solid((0, 0, 0, 255))
+    for (x0, x1, y0, y1), obj in MRT_QUADS:
+        ys, xs = slice(px(y0, H), px(y1, H)), slice(px(x0, W), px(x1, W))
+        want_ids[ys, xs, 0] = obj
+        want_ids[ys, xs, 1] = np.arange(W)[xs]                       # uint(gl_FragCoord.x)
+        want_color[ys, xs] = (51 * obj, 255 - 51 * obj, 0, 255)
+    assert np.array_equal(ids, want_ids)
+    assert_image(color, want_color)
+    assert np.all(count == key)
+
+
+def test_readback_of_the_depth_buffer(tmp_path, spirv):
+    """depth32float comes back as H x W float32: the depth of the nearest quad, 1.0 (the
+    clear) elsewhere; each frame's own."""
+    result = run(edit(depth_script(tmp_path, spirv),
+                      lambda s: [f.update(readback=["depth", "color"]) for f in s["frames"]]))
+    for fi, dx in enumerate((0.0, 0.25)):
+        depth = result.readbacks[fi]["depth"]
+        assert depth.shape == (H, W) and depth.dtype == np.float32
+        want = np.ones((H, W), np.float32)
+        fill(want, -0.75 + dx, 0.25 + dx, -0.5, 0.5, np.float32(0.6))     # A
+        fill(want, -0.25 + dx, 0.75 + dx, -0.25, 0.75, np.float32(0.3))   # B, in front
+        assert np.abs(depth - want).max() <= 1e-6, np.abs(depth - want).max()
+        assert_image(result.readbacks[fi]["color"], result.images[fi])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -506,11 +583,59 @@ def broken(tmp_path, spirv, edit):
      r"malformed entry in texture 'color' \(KeyError: 'width'\)"),
     (lambda s: s["frames"][1]["passes"][0].update(color="color"),
      r"malformed entry in frame 1 pass 0 \('shade'\)"),
+    (lambda s: s["frames"][1].update(readback=["depth", "nope"]),
+     r"frame 1 readback: unknown texture 'nope'"),
+    (lambda s: s["frames"][0].update(readback="depth"),
+     r"frame 0 readback: expected a list of texture names, got 'depth'"),
+    (lambda s: s["frames"][0].update(readback=["color", "color"]),
+     r"frame 0 readback: a texture is listed twice"),
 ])
 def test_broken_script_raises_clear_error(tmp_path, spirv, edit, message):
     script_dir = broken(tmp_path, spirv, edit)
     with pytest.raises(ExecutorError, match=message):
         exec_vulkan.execute(script_dir, validation=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# 8. Positive controls: misuse that only the validation layer sees must reach the messages
+# ---------------------------------------------------------------------------------------------
+def unconsumed_output(s):
+    """The MRT draw (its fragment shader writes locations 0 and 1) in a pass and pipeline
+    with the colour attachment only: location 1 goes nowhere."""
+    s["pipelines"]["ids"]["color"] = s["pipelines"]["ids"]["color"][:1]
+    s["frames"][0]["passes"][0]["color"] = s["frames"][0]["passes"][0]["color"][:1]
+
+
+def uint_sampled_as_float(s):
+    """The 4x4 texture of the sampling test made rg32uint: sample.frag declares it a float
+    texture2D, so the view's numeric format does not match the shader's sampled type."""
+    s["textures"]["ramp"]["format"] = "rg32uint"
+
+
+@pytest.mark.parametrize("misuse, make, blob, expected", [
+    (unconsumed_output, mrt_script, None,
+     r"^\[warning\] .*OutputNotConsumed.*fragment shader writes to output location 1 with no "
+     r"matching attachment"),
+    (uint_sampled_as_float, lambda t, sp: sampled_script(t, sp, "nearest", "clamp"),
+     ("blobs/ramp.bin", bytes(4 * 4 * 8)),
+     r"^\[error\] VUID-vkCmdDraw-format-07753: .*requires FLOAT component type, but bound "
+     r"descriptor format is VK_FORMAT_R32G32_UINT"),
+], ids=["output-without-attachment", "uint-texture-as-float"])
+def test_validation_reports_misuse_the_executor_lets_through(tmp_path, spirv, misuse, make, blob,
+                                                             expected):
+    """Proof that validation capture works: each script passes the executor's own checks
+    and runs, but misuses the API in a way the Vulkan validation layers report on lavapipe
+    (layers 1.3.239). The message must arrive in Result.validation_messages, and nothing
+    without validation."""
+    import re
+    script_dir = edit(make(tmp_path, spirv), misuse)
+    if blob:
+        (script_dir / blob[0]).write_bytes(blob[1])
+    checked = exec_vulkan.execute(script_dir, validation=True)
+    assert checked.validation_messages, "the validation layer reported nothing"
+    assert any(re.search(expected, m) for m in checked.validation_messages), \
+        "\n".join(checked.validation_messages)
+    assert exec_vulkan.execute(script_dir).validation_messages == []
 
 
 def test_missing_script_and_unknown_device(tmp_path, spirv):
@@ -571,6 +696,7 @@ def test_compute_rg32uint_storage_texture_with_uniforms(tmp_path, spirv):
              for i, d in enumerate(divisors)}
     result = run(write_script(tmp_path, script, blobs))
     ys, xs = np.mgrid[0:H, 0:W]
+    assert len(result.images) == len(divisors)
     for image, d in zip(result.images, divisors):
         want = np.stack([(xs // d) * 30, ys, np.zeros_like(xs), np.full_like(xs, 255)], -1)
         assert_image(image, want.astype(np.uint8))

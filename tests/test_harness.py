@@ -65,6 +65,7 @@ def test_all_runtimes_bit_exact_with_the_reference(scene, tmp_path):
     assert len(ref) == resolve_scene(scene).frames
     for rt in ALL:
         assert run.validation[rt] == [], (rt, run.validation[rt][:3])
+        assert len(run.images[rt]) == len(ref), rt
         for i, img in enumerate(run.images[rt]):
             assert img.shape == (240, 320, 4)
             d = int(np.abs(img.astype(int) - ref[i].astype(int)).max())
@@ -80,6 +81,7 @@ def test_skipping_is_lossless(scene, tmp_path):
     a = render.render_scene(scene, ["vulkan-spirv"], tmp_path / "skip", skip=True, validation=True, log=lambda m: None)
     b = render.render_scene(scene, ["vulkan-spirv"], tmp_path / "noskip", skip=False, validation=True, log=lambda m: None)
     assert not a.errors and not b.errors
+    assert len(a.images["vulkan-spirv"]) == len(b.images["vulkan-spirv"]) == resolve_scene(scene).frames
     for x, y in zip(a.images["vulkan-spirv"], b.images["vulkan-spirv"]):
         assert np.array_equal(x, y)
     passes_a = sum(len(f["passes"]) for f in a.plan_summary["frames"])
@@ -162,7 +164,7 @@ def test_render_writes_frames_and_timings(tmp_path):
     (lambda s: s.replace('technique = "mirror"', 'technique = "chrome"'), "unknown technique 'chrome'"),
     (lambda s: s.replace("streak_weight = 0.6", "streak_wieght = 0.6"), "params.streak_wieght: unknown parameter"),
     (lambda s: s.replace('streaks = "streaks"', 'streaks = "stripes"'), "no texture named 'stripes'"),
-    (lambda s: s.replace("outline_width = 2}", "outline_width = 99}", 1), "expected an outline width"),
+    (lambda s: s.replace("outline_width = 2}", "outline_width = 99}", 1), "outline_width: expected an integer in 0..8 (outline width in pixels"),
     (lambda s: s.replace("frames = 3", "frames = \"3\""), "frames"),
 ])
 def test_bad_scene_is_a_clear_error(tmp_path, edit, msg):
@@ -219,9 +221,11 @@ def test_random_cameras_stay_bit_exact_on_every_runtime(scene, tmp_path):
     run = render.render_scene(str(tmp_path / f"{scene}.toml"), ALL, tmp_path / "out", log=lambda m: None)
     assert not run.errors, run.errors
     ref = run.images[runtimes.REFERENCE]
+    assert len(ref) == 4
     for im in ref:                      # every pose sees the scene, not just the background
         assert len(np.unique(im[..., :3].reshape(-1, 3), axis=0)) >= 4
     for rt in ALL:
+        assert len(run.images[rt]) == len(ref), rt
         for i, img in enumerate(run.images[rt]):
             d = np.abs(img.astype(int) - ref[i].astype(int))
             assert d.max() == 0, f"{scene}/{rt}/frame {i}: {int((d.max(axis=-1) > 0).sum())} pixels differ, max {d.max()}"
@@ -240,6 +244,7 @@ def test_a_gltf_asset_renders_the_same_everywhere(tmp_path):
     base = render.render_scene("toon-basics", ["vulkan-spirv"], tmp_path / "b", log=lambda m: None)
     assert not np.array_equal(run.images["vulkan-spirv"][0], base.images["vulkan-spirv"][0])   # the mesh is there
     for rt in ("gles-glsl300es", "wgpu-wgsl"):
+        assert len(run.images[rt]) == len(run.images["vulkan-spirv"]) == 2, rt
         for a, b in zip(run.images["vulkan-spirv"], run.images[rt]):
             assert np.array_equal(a, b), rt
 
@@ -250,3 +255,139 @@ def test_forced_outline_radius_for_the_error_benchmark():
     assert planner.decide(sc).radius_variant == "r4"
     with pytest.raises(planner.PlanError, match="not one of"):
         planner.decide(sc, radius="r3")
+
+
+# ------------------------------------------------------------------- verify's own failures
+def _fails(checks):
+    return [c for c in checks if c.failures]
+
+
+@pytest.mark.parametrize("frames", [2, 4])
+def test_golden_and_render_frame_counts_must_agree(tmp_path, frames):
+    """toon-basics has 2 frames. A golden folder with a third frame and no render for it, and
+    a scene of 4 frames against 2 goldens: both fail, naming scene, runtime and frame."""
+    gold = tmp_path / "golden"
+    shutil.copytree(ROOT / "tests" / "golden", gold)
+    gdir = gold / "toon-basics" / "gles-glsl300es"
+    scene = "toon-basics"
+    if frames == 2:
+        shutil.copy(gdir / "001.png", gdir / "002.png")
+        expected = ["toon-basics / gles-glsl300es / frame 002 vs golden"]
+    else:
+        src = (ROOT / "harness" / "scenes" / "toon-basics.toml").read_text().replace("frames = 2", "frames = 4")
+        (tmp_path / "toon-basics.toml").write_text(src)
+        scene = tmp_path / "toon-basics.toml"
+        expected = [f"toon-basics / gles-glsl300es / frame {i:03d} vs golden" for i in (2, 3)]
+    p = toonflect("verify", "--scene", scene, "--runtime", "gles-glsl300es", "--golden-dir", gold,
+                  "--report", tmp_path / "report", check=1)
+    fails = [l for l in p.stderr.splitlines() if l.startswith("FAIL")]
+    assert len(fails) == len(expected), p.stderr
+    for f, want in zip(fails, expected):
+        assert want in f, p.stderr
+    if frames == 2:                 # blessing removes the golden frame the scene does not have
+        toonflect("verify", "--scene", scene, "--runtime", "gles-glsl300es", "--golden-dir", gold,
+                  "--report", tmp_path / "report", "--bless", check=0)
+        assert sorted(p.name for p in gdir.glob("*.png")) == ["000.png", "001.png"]
+
+
+def test_runtime_with_fewer_frames_than_the_reference_fails(tmp_path, monkeypatch):
+    from toonflect_harness import exec_gles
+    real = exec_gles.execute
+
+    def short(*a, **k):             # a runtime that loses the last frame
+        res = real(*a, **k)
+        res.images = res.images[:-1]
+        return res
+
+    monkeypatch.setattr(exec_gles, "execute", short)
+    ok, checks = render.verify(["planar-mirror"], ["gles-glsl300es"], out=tmp_path / "r",
+                               report_dir=tmp_path / "report", log=lambda m: None)
+    bad = _fails(checks)
+    assert not ok and bad
+    assert all((c.scene, c.runtime, c.frame) == ("planar-mirror", "gles-glsl300es", 2) for c in bad), bad
+    assert any("no frame 002: gles-glsl300es rendered 2 frames, the scene has 3" in f for c in bad for f in c.failures)
+    assert any(c.against == "golden" for c in bad)        # the golden 002.png has nothing to compare with
+
+
+def test_reference_failure_fails_verify_even_when_not_asked_for(tmp_path):
+    """--runtime leaves the reference out; it still renders, and when it cannot, every
+    comparison with it is a failure that says why (here: no Vulkan driver)."""
+    p = toonflect("verify", "--scene", "toon-basics", "--runtime", "gles-glsl300es", "--report", tmp_path / "report",
+                  env={"VK_ICD_FILENAMES": str(tmp_path / "no-such-icd.json"), "VK_DRIVER_FILES": ""}, check=1)
+    fails = [l for l in p.stderr.splitlines() if l.startswith("FAIL")]
+    assert len(fails) == 1, p.stderr
+    assert fails[0].startswith("FAIL toon-basics / gles-glsl300es vs reference: the reference runtime vulkan-spirv "
+                               "failed: unavailable: "), fails[0]
+    assert "nothing to compare gles-glsl300es with" in fails[0]
+
+
+def test_per_scene_reference_pixel_threshold_is_used(tmp_path, monkeypatch):
+    """A runtime 3 levels off the reference in one region: with the scene's own
+    [scene."planar-mirror".runtime."gles-glsl300es".reference] pixel_threshold = 4 (and
+    max_abs 3) it passes; the default pixel_threshold (2) counts those pixels as over."""
+    from toonflect_harness import exec_gles
+    real = exec_gles.execute
+
+    def off_by_three(*a, **k):
+        res = real(*a, **k)
+        for im in res.images:
+            im[100:110, 100:110, :3] = np.minimum(im[100:110, 100:110, :3], 250) + 3
+        return res
+
+    monkeypatch.setattr(exec_gles, "execute", off_by_three)
+    gold = tmp_path / "golden"
+    shutil.copytree(ROOT / "tests" / "golden", gold)
+    base = (gold / "thresholds.toml").read_text()
+    for pt, passes in ((4, True), (2, False)):
+        (gold / "thresholds.toml").write_text(base + f"""
+[scene."planar-mirror".runtime."gles-glsl300es".reference]
+pixel_threshold = {pt}
+max_abs = 3
+flip_mean = 1.0
+flip_p99 = 1.0
+
+[scene."planar-mirror".runtime."gles-glsl300es".golden]
+max_abs = 255
+frac_over = 1.0
+flip_mean = 1.0
+flip_p99 = 1.0
+""")
+        ok, checks = render.verify(["planar-mirror"], ["gles-glsl300es"], out=tmp_path / "r", golden_dir=gold,
+                                   report_dir=tmp_path / "report", log=lambda m: None)
+        ref_checks = [c for c in checks if c.against == "reference"]
+        assert len(ref_checks) == 3 and all(c.metrics["max_abs"] == 3 for c in ref_checks)
+        assert ok == passes, [c.failures for c in checks]
+        if not passes:
+            assert all(any(f.startswith("frac_over") for f in c.failures) for c in ref_checks)
+
+
+def _doctored_pack(tmp_path):
+    """A copy of the pack whose toon outline-off fragment shader is the outline-on one: it
+    writes location 1 (the id G-buffer) where the pipeline has no second attachment, which
+    the Vulkan validation layer reports (UNASSIGNED-CoreValidation-Shader-OutputNotConsumed)."""
+    pack = tmp_path / "pack"
+    shutil.copytree(ROOT / "targets", pack)
+    shutil.copy(pack / "spirv" / "toon" / "outline-on" / "toon.frag.spv",
+                pack / "spirv" / "toon" / "outline-off" / "toon.frag.spv")
+    src = (ROOT / "harness" / "scenes" / "toon-basics.toml").read_text()
+    src = re.sub(r"outline_width = \d", "outline_width = 0", src).replace('name = "toon-basics"', 'name = "flat"')
+    (tmp_path / "flat.toml").write_text(src)            # no outlines: the outline-off variant
+    return pack, tmp_path / "flat.toml"
+
+
+def test_render_validation_prints_the_messages_and_fails(tmp_path):
+    pack, scene = _doctored_pack(tmp_path)
+    p = toonflect("render", "--scene", scene, "--runtime", "vulkan-spirv", "--pack", pack, "--out", tmp_path / "a",
+                  check=0)                                               # without --validation: no check
+    assert "validation" not in p.stderr
+    p = toonflect("render", "--scene", scene, "--runtime", "vulkan-spirv", "--runtime", "gles-glsl300es",
+                  "--pack", pack, "--validation", "--out", tmp_path / "b", check=1)
+    m = re.search(r"^flat / vulkan-spirv: (\d+) validation messages?", p.stderr, re.M)
+    assert m and int(m.group(1)) >= 1, p.stderr
+    shown = [l for l in p.stderr.splitlines() if l.startswith("    ")]
+    assert shown and len(shown) <= min(int(m.group(1)), 3), p.stderr
+    assert any("fragment shader writes to output location 1 with no matching attachment" in l for l in shown), p.stderr
+    assert "gles-glsl300es: " not in p.stderr.replace("flat / vulkan-spirv", "")   # the GLES text is unchanged: clean
+    p = toonflect("render", "--scene", "toon-basics", "--runtime", "vulkan-spirv", "--validation",
+                  "--out", tmp_path / "c", check=0)                      # the real pack: clean
+    assert "validation message" not in p.stderr

@@ -461,10 +461,12 @@ def test_missing_compiler_is_an_environment_error_naming_the_fix(tmp_path):
 
 def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
     """Seeded random damage (deleted, duplicated and replaced characters and lines) to real
-    stage files and includes: every failure is a `file:line: error:` line, never a crash."""
+    stage files: every damaged file is reported with `file:line: error:` lines, never a
+    crash, and nothing is written. The damage falls on code (never inside a `//` comment,
+    where it could leave the file valid) and, with this seed, breaks every file: checked
+    here, since each file must be named."""
     import random
     rng = random.Random(1213)
-    (tmp_path / "inc").mkdir()
     srcs = [ROOT / "shaders" / "toon" / "toon.frag", ROOT / "shaders" / "mirror" / "mirror.frag",
             ROOT / "shaders" / "outline" / "outline_dilate.frag"]
     files = []
@@ -472,7 +474,9 @@ def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
         src = srcs[i % len(srcs)]
         text = src.read_text()
         for _ in range(rng.randint(1, 4)):
-            pos = rng.randrange(len(text))
+            code = [m.start() + k for m in re.finditer(r"[^\n]*", text)      # offsets outside // comments
+                    for k in range(len(m.group().split("//")[0]))]
+            pos = rng.choice(code)
             op = rng.choice(["del", "dup", "junk", "line"])
             if op == "del":
                 text = text[:pos] + text[pos + rng.randint(1, 12):]
@@ -484,15 +488,16 @@ def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
                 lines = text.splitlines()
                 lines.insert(rng.randrange(len(lines)), rng.choice(["#version 450", "#endif", "uniform", "layout(set = 9)"]))
                 text = "\n".join(lines)
+        assert text != src.read_text()
         f = tmp_path / f"m{i:02d}_{src.name}"
         f.write_text(text, encoding="utf-8")
         files.append(f)
     p = toonflect("compile", "-I", ROOT / "include", "-D", "TOON_OUTLINE=1", "-D", "MIRROR_HIGHLIGHT=1",
                   "-D", "MIRROR_OUTLINE=1", "-D", "OUTLINE_RADIUS=2", *files, "--out", tmp_path / "out",
-                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")})
-    assert p.returncode in (0, 1), p.stderr
-    if p.returncode == 1:
-        errs = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith(" ")]   # indented: a tool's detail line
-        assert len(errs) >= 10, errs           # every damaged file is reported, not only the first
-        assert all(re.match(r"^\S+?(:\d+)?(:\d+)?: (error|warning): ", l) for l in errs), errs[:5]
-        assert not (tmp_path / "out").exists()
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, check=1)
+    errs = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith(" ")]   # indented: a tool's detail line
+    assert all(re.match(r"^\S+?(:\d+)?(:\d+)?: (error|warning): ", l) for l in errs), errs[:5]
+    named = {Path(re.match(r"^(\S+?)(:\d+)*: error: ", l).group(1)).name for l in errs if ": error: " in l}
+    unreported = [f.name for f in files if f.name not in named]
+    assert not unreported, f"damaged files without an error: {unreported}\n{p.stderr}"
+    assert not (tmp_path / "out").exists()

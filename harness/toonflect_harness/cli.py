@@ -9,6 +9,9 @@ import click
 from toonflect.errors import UsageError
 
 
+SHOW_MESSAGES = 3          # validation messages printed per runtime by `render --validation`
+
+
 def _runtimes(specs) -> list[str]:
     from .runtimes import RUNTIMES
     names = []
@@ -58,16 +61,20 @@ def register(cli):
     @click.option("--validation", is_flag=True, help="Enable API validation (Vulkan layers, GL debug output).")
     @click.option("--device", default=None, metavar="NAME",
                   help="Device/adapter name substring for the runtimes (default: lavapipe / llvmpipe).")
+    @click.option("--pack", type=click.Path(path_type=Path, file_okay=False), default=None, metavar="DIR",
+                  help="Compiled pack to render with (default: targets/; e.g. a `toonflect build --out DIR`).")
     @_scene_errors
-    def render(scenes, runtime_specs, out, no_skip, validation, device):
+    def render(scenes, runtime_specs, out, no_skip, validation, device, pack):
         """Render scenes to DIR/<scene>/<runtime>/<frame>.png with per-pass timings."""
         from toonflect.native import NativePool
+        from toonflect.paths import TARGETS
         from .render import render_scene
         failed = False
         pool = NativePool()            # shared by every scene's round trips
         for spec in _scenes(scenes):
             run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
-                               log=lambda m: click.echo(m, err=True), device=device, pool=pool)
+                               log=lambda m: click.echo(m, err=True), device=device, pool=pool,
+                               pack=pack or TARGETS)
             sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
             nv = sum(len(v) for v in run.plan_summary["variants"].values())
             vs = sum(len(v) for v in run.plan_summary["variants_skipped"].values())
@@ -75,6 +82,13 @@ def register(cli):
                        f"{len(run.plan_summary['frames'])} frames; {nv} variants used, {vs} of the pack's skipped "
                        f"(see {Path(out) / run.scene / 'plan.json'})")
             failed |= bool(run.errors)
+            for rt, msgs in run.validation.items():
+                if msgs:
+                    failed = True
+                    click.echo(f"{run.scene} / {rt}: {len(msgs)} validation message{'s' * (len(msgs) != 1)}"
+                               + (f" (first {SHOW_MESSAGES})" if len(msgs) > SHOW_MESSAGES else ""), err=True)
+                    for m in msgs[:SHOW_MESSAGES]:
+                        click.echo(f"    {m}", err=True)
         pool.close()
         sys.exit(1 if failed else 0)
 

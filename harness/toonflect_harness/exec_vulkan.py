@@ -10,7 +10,7 @@ Sascha Willems' "renderheadless" sample:
        staging buffer,
     3. pipelines: shader modules, descriptor set layouts, render passes, pipelines,
     4. frames: every pass recorded into its own command buffer, submitted and waited for,
-    5. readback of the frame's output texture,
+    5. readback of the frame's output texture (and of its "readback" textures),
     6. teardown: every object is destroyed (the validation layer reports leaks otherwise).
 
 Contract
@@ -27,7 +27,10 @@ Contract
   VK_EXT_debug_utils messenger; every warning and error message lands in
   ``Result.validation_messages``. A correct script gives none.
 * Frames run in order; each frame runs fully (every pass submitted and waited for, then the
-  output texture read back) before the next one starts. Uniform buffers are rewritten from the
+  output texture and the frame's ``"readback"`` textures read back, in one submission) before
+  the next one starts. ``Result.readbacks`` has one dict per frame (empty when the frame lists
+  none): rgba8unorm H x W x 4 uint8, rg32uint H x W x 2 uint32, r32uint H x W uint32,
+  depth32float H x W float32, row 0 the top row. Uniform buffers are rewritten from the
   frame's ``"buffers"`` map before the frame is recorded.
 * Timings: ``pipeline_create_ms`` is the summed wall time of the vkCreate*Pipelines calls;
   per pass ``cpu_ms`` is the host time to record, submit and wait for that pass's command
@@ -100,6 +103,10 @@ TEXTURE_FORMATS = {
     "rg32uint": _Format("VK_FORMAT_R32G32_UINT", 8, "uint"),
     "depth32float": _Format("VK_FORMAT_D32_SFLOAT", 4, "depth"),
 }
+
+# format -> (NumPy dtype, channels) of a texture read back to the host
+READBACK_LAYOUT = {"rgba8unorm": ("<u1", 4), "r32uint": ("<u4", 1), "rg32uint": ("<u4", 2),
+                   "depth32float": ("<f4", 1)}
 
 VERTEX_FORMATS = {  # WebGPU vertex format names
     "float32": "VK_FORMAT_R32_SFLOAT", "float32x2": "VK_FORMAT_R32G32_SFLOAT",
@@ -345,6 +352,14 @@ class _Script:
         if tex["format"] != "rgba8unorm":
             raise ExecutorError(f"frame {fi} output: texture {out!r} is {tex['format']}, "
                                 "the output must be rgba8unorm")
+        readback = frame.get("readback", [])
+        if not (isinstance(readback, list) and all(isinstance(n, str) for n in readback)):
+            raise ExecutorError(f"frame {fi} readback: expected a list of texture names, "
+                                f"got {readback!r}")
+        if len(set(readback)) != len(readback):
+            raise ExecutorError(f"frame {fi} readback: a texture is listed twice ({readback})")
+        for name in readback:
+            self.lookup("textures", name, f"frame {fi} readback")
 
     def _descriptor_budget(self):
         """Descriptor sets and descriptors of the largest frame (each draw and dispatch
@@ -1442,19 +1457,20 @@ class _VulkanRun:
                 self.descriptor_pool = self.own(self._destroyer(vk.vkDestroyDescriptorPool),
                                                 vk.vkCreateDescriptorPool(self.device, info, None))
         for frame in self.s.frames:
-            tex = self.textures[frame["output"]]
-            if tex.name not in self.readback:
-                size = tex.width * tex.height * 4
-                buffer, memory, mapped = self.make_buffer(
-                    size, vk.VK_BUFFER_USAGE_TRANSFER_DST_BIT, True,
-                    f"readback buffer of {tex.name!r}")
-                self.readback[tex.name] = (buffer, memory, mapped)
+            for name in [frame["output"], *frame.get("readback", [])]:
+                tex = self.textures[name]
+                if tex.name not in self.readback:
+                    size = tex.width * tex.height * tex.fmt.texel_bytes
+                    buffer, memory, mapped = self.make_buffer(
+                        size, vk.VK_BUFFER_USAGE_TRANSFER_DST_BIT, True,
+                        f"readback buffer of {tex.name!r}")
+                    self.readback[tex.name] = (buffer, memory, mapped)
 
     # =========================================================================================
     # 4. Frames and passes
     # =========================================================================================
     def run_frames(self):
-        images, frames = [], []
+        images, readbacks, frames = [], [], []
         for fi, frame in enumerate(self.s.frames):
             start = time.perf_counter()
             for name, rel in frame.get("buffers", {}).items():
@@ -1469,13 +1485,16 @@ class _VulkanRun:
                 cpu_ms = (time.perf_counter() - pass_start) * 1000.0
                 passes.append({"name": p.get("name", f"pass{pi}"),
                                "gpu_ms": self.pass_gpu_ms(pi, where), "cpu_ms": cpu_ms})
-            images.append(self.read_output(fi, frame["output"]))
+            extra = frame.get("readback", [])
+            arrays = self.read_textures(fi, [frame["output"], *extra])
+            images.append(arrays[frame["output"]])
+            readbacks.append({name: arrays[name] for name in extra})
             frames.append({"frame_ms": (time.perf_counter() - start) * 1000.0,
                            "passes": passes})
             if self.descriptor_pool is not None:
                 with self.step(f"frame {fi}: resetting the descriptor pool"):
                     vk.vkResetDescriptorPool(self.device, self.descriptor_pool, 0)
-        return images, frames
+        return images, readbacks, frames
 
     def record_pass(self, cmd, p: dict, pi: int, where: str):
         if self.query_pool is not None:
@@ -1629,36 +1648,50 @@ class _VulkanRun:
     # =========================================================================================
     # 5. Readback
     # =========================================================================================
-    def read_output(self, fi: int, name: str) -> np.ndarray:
-        tex = self.textures[name]
-        buffer, _memory, mapped = self.readback[name]
+    def read_textures(self, fi: int, names: list) -> dict:
+        """Copy every texture in `names` to its host-visible buffer in one submission; returns
+        name -> array (row 0 = the top row): rgba8unorm H x W x 4 uint8, rg32uint
+        H x W x 2 uint32, r32uint H x W uint32, depth32float H x W float32."""
+        names = list(dict.fromkeys(names))
+        texs = [self.textures[n] for n in names]
 
         def record(cmd):
             self.barriers(cmd, [(tex, _Use(vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                            vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                           vk.VK_ACCESS_TRANSFER_READ_BIT, False))])
-            region = vk.VkBufferImageCopy(
-                bufferOffset=0, bufferRowLength=0, bufferImageHeight=0,
-                imageSubresource=vk.VkImageSubresourceLayers(
-                    aspectMask=vk.VK_IMAGE_ASPECT_COLOR_BIT, mipLevel=0, baseArrayLayer=0,
-                    layerCount=1),
-                imageOffset=vk.VkOffset3D(x=0, y=0, z=0),
-                imageExtent=vk.VkExtent3D(width=tex.width, height=tex.height, depth=1))
-            vk.vkCmdCopyImageToBuffer(cmd, tex.image, vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                      buffer, 1, [region])
-            # Make the copy visible to the host (a fence alone does not).
-            host = [vk.VkBufferMemoryBarrier(
-                srcAccessMask=vk.VK_ACCESS_TRANSFER_WRITE_BIT,
-                dstAccessMask=vk.VK_ACCESS_HOST_READ_BIT,
-                srcQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED,
-                dstQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED,
-                buffer=buffer, offset=0, size=WHOLE_SIZE)]
+                                           vk.VK_ACCESS_TRANSFER_READ_BIT, False))
+                                for tex in texs])
+            host = []
+            for tex in texs:
+                buffer = self.readback[tex.name][0]
+                region = vk.VkBufferImageCopy(
+                    bufferOffset=0, bufferRowLength=0, bufferImageHeight=0,
+                    imageSubresource=vk.VkImageSubresourceLayers(
+                        aspectMask=tex.aspect, mipLevel=0, baseArrayLayer=0, layerCount=1),
+                    imageOffset=vk.VkOffset3D(x=0, y=0, z=0),
+                    imageExtent=vk.VkExtent3D(width=tex.width, height=tex.height, depth=1))
+                vk.vkCmdCopyImageToBuffer(cmd, tex.image,
+                                          vk.VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                          buffer, 1, [region])
+                # Make the copy visible to the host (a fence alone does not).
+                host.append(vk.VkBufferMemoryBarrier(
+                    srcAccessMask=vk.VK_ACCESS_TRANSFER_WRITE_BIT,
+                    dstAccessMask=vk.VK_ACCESS_HOST_READ_BIT,
+                    srcQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED,
+                    dstQueueFamilyIndex=vk.VK_QUEUE_FAMILY_IGNORED,
+                    buffer=buffer, offset=0, size=WHOLE_SIZE))
             vk.vkCmdPipelineBarrier(cmd, vk.VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                    vk.VK_PIPELINE_STAGE_HOST_BIT, 0, 0, None, 1, host, 0, None)
+                                    vk.VK_PIPELINE_STAGE_HOST_BIT, 0, 0, None, len(host), host,
+                                    0, None)
 
-        self.submit_and_wait(record, f"frame {fi}: reading back {name!r}")
-        # Row 0 of the buffer is row 0 (the top) of the Vulkan framebuffer.
-        return np.frombuffer(mapped, dtype=np.uint8).reshape(tex.height, tex.width, 4).copy()
+        self.submit_and_wait(record, f"frame {fi}: reading back {', '.join(map(repr, names))}")
+        out = {}
+        for tex in texs:
+            mapped = self.readback[tex.name][2]
+            dtype, channels = READBACK_LAYOUT[tex.desc["format"]]
+            shape = (tex.height, tex.width) + ((channels,) if channels > 1 else ())
+            # Row 0 of the buffer is row 0 (the top) of the Vulkan framebuffer.
+            out[tex.name] = np.frombuffer(mapped, dtype=dtype).reshape(shape).copy()
+        return out
 
     # =========================================================================================
     # 6. Teardown
@@ -1703,7 +1736,7 @@ def execute(script_dir: Path, *, device: str | None = None, validation: bool = F
         run.create_resources()
         run.create_pipelines()
         run.create_frame_objects()
-        images, frames = run.run_frames()
+        images, readbacks, frames = run.run_frames()
     except BaseException:
         with contextlib.suppress(Exception):    # keep the original error, not a teardown one
             run.destroy()
@@ -1712,4 +1745,5 @@ def execute(script_dir: Path, *, device: str | None = None, validation: bool = F
         run.destroy()
     return Result(images=images,
                   timings={"pipeline_create_ms": run.pipeline_create_ms, "frames": frames},
-                  device=run.device_name, validation_messages=list(run.messages))
+                  device=run.device_name, validation_messages=list(run.messages),
+                  readbacks=readbacks)

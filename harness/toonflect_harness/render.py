@@ -7,7 +7,11 @@ skipped, variants used).
 verify: render every scene on every runtime; compare each runtime with the reference runtime
 (this machine, goal: bit-exact) and with the goldens in tests/golden/<scene>/<runtime>/;
 write build/report/index.html; fail when any comparison is over its threshold (data:
-tests/golden/thresholds.toml) or a golden is missing. `--bless` writes the goldens instead.
+tests/golden/thresholds.toml, per scene and runtime), a golden is missing, a runtime or the
+golden folder has a different number of frames than the scene, a runtime did not render, the
+reference runtime did not render (then nothing can be compared with it, whether or not it
+was asked for with --runtime), or validation reported anything. `--bless` writes the
+goldens instead (and removes golden frames the scene no longer has).
 """
 from __future__ import annotations
 
@@ -36,18 +40,26 @@ class SceneRun:
     timings: dict[str, dict] = field(default_factory=dict)
     errors: dict[str, str] = field(default_factory=dict)         # runtime -> why it did not render
     validation: dict[str, list[str]] = field(default_factory=dict)
+    frames: int = 0                                              # frames of the FrameScript
+    readbacks: dict[str, list] = field(default_factory=dict)     # runtime -> Result.readbacks
 
 
 def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
                  validation: bool = False, pack: Path = TARGETS, pool=None, log=print,
-                 device: str | None = None) -> SceneRun:
+                 device: str | None = None, readback: list[str] | tuple = ()) -> SceneRun:
+    """`readback`: textures every frame reads back besides its output (FrameScript
+    "readback", docs/framescript.md); the arrays land in `run.readbacks[runtime]` for the
+    runtimes that read them back (the Vulkan ones), `[]` for the others."""
     scene = resolve_scene(spec)
     plan = planner.decide(scene, skip=skip)
     emitted = planner.emit(plan, planner.Manifest(pack))
+    if readback:
+        for frame in emitted.script["frames"]:
+            frame["readback"] = list(readback)
     sdir = Path(out) / scene.name
     script_dir = planner.write(emitted, sdir / "_script")
     (sdir / "plan.json").write_text(json.dumps(emitted.summary, indent=1) + "\n")
-    run = SceneRun(scene.name, emitted.summary)
+    run = SceneRun(scene.name, emitted.summary, frames=len(emitted.script["frames"]))
     cache = Cache(cache_dir())
     from tqdm import tqdm
     for name in tqdm(runtime_names, desc=scene.name, unit="runtime", leave=False, disable=None, file=sys.stderr):
@@ -76,6 +88,7 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
         run.images[name] = res.images
         run.timings[name] = timings
         run.validation[name] = list(res.validation_messages)
+        run.readbacks[name] = list(res.readbacks)
     return run
 
 
@@ -109,55 +122,109 @@ def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = Fa
         log(f"{spec}: rendering on {len(names)} runtimes")
         run = render_scene(spec, names, out, skip=skip, validation=validation, log=log, pool=pool)
         runs.append(run)
-        ref = run.images.get(runtimes.REFERENCE)
-        for i, img in enumerate(ref or []):
-            cmp.write_png(report_dir / "img" / run.scene / runtimes.REFERENCE / f"{i:03d}.actual.png", img)
-        for rt in runtime_names:
-            if rt in run.errors:
-                checks.append(Check(run.scene, rt, -1, "render", None, [run.errors[rt]]))
-                continue
-            if run.validation.get(rt):
-                checks.append(Check(run.scene, rt, -1, "validation", None,
-                                    [f"{len(run.validation[rt])} validation messages, first: {run.validation[rt][0]}"]))
-            for i, img in enumerate(run.images[rt]):
-                gpath = golden_dir / run.scene / rt / f"{i:03d}.png"
-                tag = f"{run.scene}/{rt}/{i:03d}"
-                actual = report_dir / "img" / f"{tag}.actual.png"
-                if not actual.exists():             # the reference's frames are written above
-                    cmp.write_png(actual, img)
-                if bless:
-                    cmp.write_png(gpath, img)
-                if rt != runtimes.REFERENCE and ref is not None:
-                    c = cmp.compare(ref[i], img, th["default"]["reference"]["pixel_threshold"], want_map=True)
-                    lim = cmp.limits_for(th, run.scene, rt, "reference")
-                    diff = report_dir / "img" / f"{tag}.vs-reference.png"
-                    cmp.write_png(diff, c.error_map)
-                    checks.append(Check(run.scene, rt, i, "reference", c.metrics(), c.failures(lim),
-                                        {"expected": f"img/{run.scene}/{runtimes.REFERENCE}/{i:03d}.actual.png",
-                                         "actual": f"img/{tag}.actual.png", "difference": f"img/{tag}.vs-reference.png"}))
-                if not gpath.exists():
-                    checks.append(Check(run.scene, rt, i, "golden", None, [
-                        f"no golden {display(gpath)}; "
-                        f"bless it with `toonflect verify --scene {run.scene} --runtime {rt} --bless`"]))
-                    continue
-                gold = cmp.read_png(gpath)
-                lim = cmp.limits_for(th, run.scene, rt, "golden")
-                try:
-                    c = cmp.compare(gold, img, lim["pixel_threshold"], want_map=True)
-                except ValueError as e:
-                    checks.append(Check(run.scene, rt, i, "golden", None, [str(e)]))
-                    continue
-                gcopy = report_dir / "img" / f"{tag}.golden.png"
-                cmp.write_png(gcopy, gold)
-                diff = report_dir / "img" / f"{tag}.vs-golden.png"
-                cmp.write_png(diff, c.error_map)
-                checks.append(Check(run.scene, rt, i, "golden", c.metrics(), c.failures(lim),
-                                    {"expected": f"img/{tag}.golden.png", "actual": f"img/{tag}.actual.png",
-                                     "difference": f"img/{tag}.vs-golden.png"}))
+        checks += _scene_checks(run, runtime_names, th, report_dir, golden_dir, bless)
     pool.close()               # (on an exception NativePool.__del__ closes it)
     write_report(report_dir, runs, checks, runtime_names)
     ok = all(not c.failures for c in checks)
     return ok, checks
+
+
+def _scene_checks(run: SceneRun, runtime_names: list[str], th: dict, report_dir: Path, golden_dir: Path,
+                  bless: bool) -> list[Check]:
+    """Every check of one rendered scene: render failures, validation messages, frame counts,
+    each frame against the reference runtime and against its golden."""
+    checks: list[Check] = []
+    REF = runtimes.REFERENCE
+    ref = run.images.get(REF)
+    for i, img in enumerate(ref or []):
+        cmp.write_png(report_dir / "img" / run.scene / REF / f"{i:03d}.actual.png", img)
+    # The reference renders even when --runtime leaves it out: what is wrong with it is a
+    # failure too, since every comparison depends on it.
+    ref_failure = f"the reference runtime {REF} failed: {run.errors[REF]}" if REF in run.errors else None
+    if REF not in runtime_names and ref is not None:
+        if run.validation.get(REF):
+            v = run.validation[REF]
+            checks.append(Check(run.scene, REF, -1, "validation", None,
+                                [f"reference runtime: {len(v)} validation messages, first: {v[0]}"]))
+        for i in range(len(ref), run.frames):
+            checks.append(Check(run.scene, REF, i, "render", None,
+                                [f"no frame {i:03d}: the reference runtime rendered {len(ref)} frames, "
+                                 f"the scene has {run.frames}"]))
+    for rt in runtime_names:
+        if rt in run.errors:
+            checks.append(Check(run.scene, rt, -1, "render", None, [run.errors[rt]]))
+            continue
+        if rt != REF and ref_failure:
+            checks.append(Check(run.scene, rt, -1, "reference", None,
+                                [f"{ref_failure}; nothing to compare {rt} with"]))
+        if run.validation.get(rt):
+            checks.append(Check(run.scene, rt, -1, "validation", None,
+                                [f"{len(run.validation[rt])} validation messages, first: {run.validation[rt][0]}"]))
+        imgs = run.images[rt]
+        for i in range(len(imgs), run.frames):
+            checks.append(Check(run.scene, rt, i, "render", None,
+                                [f"no frame {i:03d}: {rt} rendered {len(imgs)} frames, the scene has {run.frames}"]))
+        gdir = golden_dir / run.scene / rt
+        for i, img in enumerate(imgs):
+            if i >= run.frames:
+                checks.append(Check(run.scene, rt, i, "render", None,
+                                    [f"frame {i:03d} rendered, but the scene has only {run.frames} frames"]))
+                continue
+            gpath = gdir / f"{i:03d}.png"
+            tag = f"{run.scene}/{rt}/{i:03d}"
+            actual = report_dir / "img" / f"{tag}.actual.png"
+            if not actual.exists():             # the reference's frames are written above
+                cmp.write_png(actual, img)
+            if bless:
+                cmp.write_png(gpath, img)
+            if rt != REF and ref is not None and not ref_failure:
+                lim = cmp.limits_for(th, run.scene, rt, "reference")
+                if i >= len(ref):
+                    checks.append(Check(run.scene, rt, i, "reference", None,
+                                        [f"the reference runtime {REF} has no frame {i:03d}"]))
+                else:
+                    try:
+                        c = cmp.compare(ref[i], img, lim["pixel_threshold"], want_map=True)
+                    except ValueError as e:
+                        checks.append(Check(run.scene, rt, i, "reference", None, [str(e)]))
+                    else:
+                        diff = report_dir / "img" / f"{tag}.vs-reference.png"
+                        cmp.write_png(diff, c.error_map)
+                        checks.append(Check(run.scene, rt, i, "reference", c.metrics(), c.failures(lim),
+                                            {"expected": f"img/{run.scene}/{REF}/{i:03d}.actual.png",
+                                             "actual": f"img/{tag}.actual.png",
+                                             "difference": f"img/{tag}.vs-reference.png"}))
+            if not gpath.exists():
+                checks.append(Check(run.scene, rt, i, "golden", None, [
+                    f"no golden {display(gpath)}; "
+                    f"bless it with `toonflect verify --scene {run.scene} --runtime {rt} --bless`"]))
+                continue
+            gold = cmp.read_png(gpath)
+            lim = cmp.limits_for(th, run.scene, rt, "golden")
+            try:
+                c = cmp.compare(gold, img, lim["pixel_threshold"], want_map=True)
+            except ValueError as e:
+                checks.append(Check(run.scene, rt, i, "golden", None, [str(e)]))
+                continue
+            gcopy = report_dir / "img" / f"{tag}.golden.png"
+            cmp.write_png(gcopy, gold)
+            diff = report_dir / "img" / f"{tag}.vs-golden.png"
+            cmp.write_png(diff, c.error_map)
+            checks.append(Check(run.scene, rt, i, "golden", c.metrics(), c.failures(lim),
+                                {"expected": f"img/{tag}.golden.png", "actual": f"img/{tag}.actual.png",
+                                 "difference": f"img/{tag}.vs-golden.png"}))
+        # golden frames beyond what was rendered: stale (bless removes them) or a missing render
+        extra = sorted(p for p in gdir.glob("[0-9][0-9][0-9].png") if int(p.stem) >= len(imgs)) if gdir.is_dir() else []
+        for p in extra:
+            if bless and int(p.stem) >= run.frames:
+                p.unlink()
+                continue
+            checks.append(Check(run.scene, rt, int(p.stem), "golden", None, [
+                f"golden {display(p)} has no rendered frame to compare with ({rt} rendered {len(imgs)} "
+                f"frames, the scene has {run.frames})"
+                + (f"; remove it or re-bless with `toonflect verify --scene {run.scene} --runtime {rt} --bless`"
+                   if int(p.stem) >= run.frames else "")]))
+    return checks
 
 
 def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], runtime_names: list[str]) -> Path:

@@ -16,3 +16,6 @@ class Result:
     timings: dict                                 # {"pipeline_create_ms", "frames": [...]} 
     device: str = ""                              # adapter / renderer name
     validation_messages: list[str] = field(default_factory=list)
+    # the FrameScript's per-frame "readback" textures: one {texture: array} per frame (empty
+    # dicts where a frame lists none). Executors that do not read them back leave it [].
+    readbacks: list[dict[str, np.ndarray]] = field(default_factory=list)
