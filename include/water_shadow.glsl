@@ -1,33 +1,42 @@
-// water_shadow.glsl: the cartoon water surface of Diepstraten & Ertl, section 2, type III.
-// Water "acts like a shadow rather than a reflector": the mirrored scene (rendered without
-// outlines beforehand into a texture) is only a mask, shifted per fragment by a 2D
-// displacement texture so the shadow reflection looks wavy, and each water pixel takes one
-// of two flat colours.
+// water_shadow.glsl: the shadow-like reflection of cartoon water (Diepstraten & Ertl,
+// section 2, type III): "a 2D displacement texture can be used to shift the texture
+// coordinate for each fragment before looking up the value in the mirror texture", and the
+// mirrored image only decides between the water colour and a darker tone. The lookups are in
+// integer texel coordinates: the same on every target, bit for bit.
+#extension GL_EXT_samplerless_texture_functions : require
 
-/* Displacement texture coordinate of the world-space point with horizontal position
-   world_xz: world_xz * displacement.y + displacement.zw (y: repeats per world unit,
-   zw: scroll offset in texture units).
-   Domain: finite inputs; the result is finite (large values only lose precision, which a
-   repeat sampler wraps). */
-vec2 water_displacement_coord(vec2 world_xz, vec4 displacement) {
-    return world_xz * displacement.y + displacement.zw;
+/* The displacement, in whole framebuffer pixels, at framebuffer pixel `pixel` (>= 0): the
+   texel (pixel / cell + scroll) mod size of `tex`, cell = displacement.y pixels per texel
+   (clamped to >= 1), scroll = displacement.zw texels (>= 0); its rg hold k/255 standing for
+   (2k - 255)/255, times the amplitude displacement.x (whole pixels), truncated toward zero.
+   So |offset| <= amplitude on each axis, and amplitude 0 gives exactly (0, 0).
+   Domain: pixel and scroll >= 0, 0 <= amplitude <= 2^23 / 255. Integer arithmetic, no NaN. */
+ivec2 water_displacement_px(texture2D tex, ivec2 pixel, vec4 displacement) {
+    ivec2 size = textureSize(tex, 0);
+    int cell = max(int(displacement.y), 1);
+    int tx = max(pixel.x, 0) / cell + max(int(displacement.z), 0);
+    int ty = max(pixel.y, 0) / cell + max(int(displacement.w), 0);
+    ivec2 t = ivec2(tx - (tx / size.x) * size.x, ty - (ty / size.y) * size.y);   // mod, both >= 0
+    vec2 rg = texelFetch(tex, t, 0).rg;
+    int kx = int(round(rg.x * 255.0));
+    int ky = int(round(rg.y * 255.0));
+    int amplitude = int(displacement.x);
+    return ivec2(((kx + kx - 255) * amplitude) / 255, ((ky + ky - 255) * amplitude) / 255);
 }
 
-/* Texture coordinate offset of the mirror-mask lookup from a displacement texel rg
-   (0..1 standing for -1..1): (rg * 2 - 1) * displacement.x * texel, with displacement.x the
-   amplitude in pixels and texel = (1/width, 1/height) of the framebuffer, so the shift is
-   at most displacement.x pixels along each axis.
-   Domain: rg in [0, 1] (values outside are clamped to it), finite amplitude and texel.
-   Amplitude 0 returns exactly (0, 0) whatever rg and texel are (even Inf or NaN), so the
-   lookup is then exactly the undisplaced projective coordinate. Never NaN or Inf otherwise. */
-vec2 water_displacement_offset(vec2 rg, float amplitude, vec2 texel) {
-    vec2 d = (clamp(rg, 0.0, 1.0) * 2.0 - 1.0) * (amplitude * texel);
-    return amplitude == 0.0 ? vec2(0.0) : d;
+/* Coverage of the mirror mask (alpha of `mask`) seen at framebuffer pixel `pixel` of a
+   framebuffer of `viewport` pixels: the mask may be smaller (a reduced-resolution
+   reflection); its texel is pixel * size / viewport, clamped to the texture.
+   Domain: viewport >= 1; any pixel (clamped). */
+float water_mirror_mask(texture2D mask, ivec2 pixel, ivec2 viewport) {
+    ivec2 size = textureSize(mask, 0);
+    ivec2 q = clamp(pixel, ivec2(0), viewport - 1) * size / max(viewport, ivec2(1));
+    return texelFetch(mask, clamp(q, ivec2(0), size - 1), 0).a;
 }
 
-/* The water colour for mirror-mask coverage `mask` (the alpha of the reflection texture):
-   shadow where mask >= 0.5 (a reflected object), water elsewhere. A hard choice: the result
-   is exactly one of the two colours. Domain: any mask; NaN counts as no reflection. */
+/* The water colour for mirror-mask coverage `mask`: shadow where mask >= 0.5 (a reflected
+   object), water elsewhere. A hard choice: the result is exactly one of the two colours.
+   Domain: any mask; NaN counts as no reflection. */
 vec3 water_shadow_color(float mask, vec3 water_color, vec3 shadow_color) {
     return mask >= 0.5 ? shadow_color : water_color;
 }

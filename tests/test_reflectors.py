@@ -74,7 +74,7 @@ def test_the_shadow_wobbles_while_the_objects_stand_still(water):
 
 
 def test_amplitude_zero_makes_the_shadow_the_exact_mirror_of_the_mask(tmp_path):
-    path = scene_variant("water", tmp_path, lambda d: obj(d, "pond")["params"].update(amplitude=0.0))
+    path = scene_variant("water", tmp_path, lambda d: obj(d, "pond")["params"].update(amplitude=0))
     fr = render_reference(path, tmp_path, readback=["ids", "mask", "reflection.pond"])
     sc = _rgb8(fr.plan.params["pond"]["shadow_color"])
     for i, img in enumerate(fr.images):
@@ -252,7 +252,7 @@ def test_stress_curved_mirror_poses(tmp_path):
     _all_runtimes_exact_and_finite(path, tmp_path, ["reflection.chrome_ball", "reflection.flat_chrome"])
 
 
-@pytest.mark.parametrize("amplitude", [0.0, 50.0])
+@pytest.mark.parametrize("amplitude", [0, 50])
 def test_stress_water_poses(tmp_path, amplitude):
     """Camera on the water plane and at grazing angles; displacement amplitude 0 and 50 px."""
     def edit(d):

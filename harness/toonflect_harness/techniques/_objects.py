@@ -18,17 +18,21 @@ def object_block(ec, obj, stage_entry: dict, color, outline_width: int = 0) -> s
 
 
 def reflector_bindings(ec, view, obj, stage_entry: dict, color, outline_width: int, block: tuple[str, bytes],
-                       reflection: str, extra: tuple[str, str] | None = None) -> list[dict]:
+                       reflection: str, extra: tuple[str, str | None] | None = None,
+                       reflection_sampler: str | None = "nearest_clamp") -> list[dict]:
     """The bindings every reflecting surface shares: frame (set 0), object block (set 1,
     binding 0), its own block `block` = (buffer name, bytes) at binding 1, the reflection
-    texture with a nearest-clamp sampler at 2 and 3, and optionally (texture, sampler) at 4, 5."""
+    texture with a sampler at 2 and 3, and optionally (texture, sampler) at 4, 5. A sampler of
+    None is left out (a texture read with texelFetch only)."""
     binds = [{"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": ec.camera_block(view)},
              {"set": 1, "binding": 0, "kind": "uniform_buffer",
               "resource": object_block(ec, obj, stage_entry, color, outline_width)},
              {"set": 1, "binding": 1, "kind": "uniform_buffer", "resource": ec.frame_buffer(*block)},
-             {"set": 1, "binding": 2, "kind": "texture", "resource": reflection},
-             {"set": 1, "binding": 3, "kind": "sampler", "resource": "nearest_clamp"}]
+             {"set": 1, "binding": 2, "kind": "texture", "resource": reflection}]
+    if reflection_sampler is not None:
+        binds.append({"set": 1, "binding": 3, "kind": "sampler", "resource": reflection_sampler})
     if extra is not None:
-        binds += [{"set": 1, "binding": 4, "kind": "texture", "resource": extra[0]},
-                  {"set": 1, "binding": 5, "kind": "sampler", "resource": extra[1]}]
+        binds.append({"set": 1, "binding": 4, "kind": "texture", "resource": extra[0]})
+        if extra[1] is not None:
+            binds.append({"set": 1, "binding": 5, "kind": "sampler", "resource": extra[1]})
     return binds

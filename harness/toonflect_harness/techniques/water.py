@@ -4,9 +4,13 @@ The reflection acts like a shadow, not a mirror: the scene's reflected objects a
 from the main camera mirrored in the water plane into `reflection.<name>`, cleared to
 transparent and without outlines (the paper leaves out the pen-and-ink lines of reflected
 objects), so its alpha is a mask of the reflected objects. The water draw looks that mask
-up at its framebuffer position shifted by a 2D displacement texture (in pixels, scrolled
+up at its framebuffer pixel shifted by a 2D displacement texture (whole pixels, scrolled
 over frames: the shadow wobbles), and shows `shadow_color` where the mask is set,
 `water_color` elsewhere. Refraction is ignored. Needs a `plane` mesh (normal +y).
+The displacement texture is laid over the framebuffer (`cell` pixels per texel), not over the
+water's surface, and every lookup is an integer texel fetch: so every target computes the
+same pixel, which texture coordinates interpolated over the surface do not guarantee (a
+texel edge hit by one rasteriser and missed by another flips a pixel between the tones).
 """
 from __future__ import annotations
 
@@ -18,7 +22,7 @@ from ._objects import reflector_bindings
 from ..technique import Draw, Param, PlanError, Technique
 
 MAX_OUTLINE_WIDTH = 8
-SCROLL_DIRECTION = (1.0, 0.5)     # texture units per frame, times `speed`
+SCROLL_DIRECTION = (1.0, 0.5)     # texels per frame, times `speed`
 
 
 class Water(Technique):
@@ -30,9 +34,9 @@ class Water(Technique):
         Param("shadow_color", "rgb", (0.18, 0.36, 0.62), "the darker water tone where an object is reflected"),
         Param("displacement", "texture", doc="a name from [textures]: the 2D displacement (rg, 0.5 = none), "
                                              "e.g. generate = \"displacement\""),
-        Param("amplitude", "float", 3.0, "largest shift of the mask lookup, pixels", 0.0, 256.0),
-        Param("scale", "float", 0.4, "displacement texture repeats per world unit", 0.0, 1000.0),
-        Param("speed", "float", 0.07, "scroll of the displacement texture per frame, texture units along (1, 0.5)", 0.0, 100.0),
+        Param("amplitude", "int", 3, "largest shift of the mask lookup, whole pixels", 0, 256),
+        Param("cell", "int", 4, "framebuffer pixels per displacement texel (the ripple size)", 1, 256),
+        Param("speed", "float", 4.0, "scroll of the displacement texture per frame, texels along (1, 0.5)", 0.0, 4096.0),
         Param("outline_width", "int", 0, "outline width in pixels of the water surface itself (0: none)", 0, MAX_OUTLINE_WIDTH),
         Param("reflection_scale", "float", 1.0, "resolution of the reflection mask, relative to the frame", 0.05, 1.0),
     )
@@ -63,12 +67,13 @@ class Water(Technique):
             pl = ec.pipeline(self.name, variant, "surface", view.formats(), view.mirrored)
             disp = ec.static_texture(f"tex.{p['displacement']}",
                                      lambda: textures.load(ctx.scene.textures[p["displacement"]]))
-            sx, sy = (math.fmod(fi * p["speed"] * d, 1.0) for d in SCROLL_DIRECTION)
+            size = ec.script["textures"][disp]["width"], ec.script["textures"][disp]["height"]
+            sx, sy = (math.floor(fi * p["speed"] * d) % n for d, n in zip(SCROLL_DIRECTION, size))
             block = pack(st, 1, 1, {"water_color": [*p["water_color"], 1.0], "shadow_color": [*p["shadow_color"], 1.0],
-                                    "displacement": [p["amplitude"], p["scale"], sx, sy]})
+                                    "displacement": [p["amplitude"], p["cell"], sx, sy]})
             return ec.mesh_draw(obj, pl, reflector_bindings(ec, view, obj, st, p["water_color"], p["outline_width"],
                                                             (f"water.{obj.name}", block), rview.color,
-                                                            (disp, "nearest_repeat")))
+                                                            (disp, None), reflection_sampler=None))
         return Draw(obj, self.name, variant, build, reads=(rview.color,))
 
 

@@ -3,11 +3,11 @@
 precision highp float;
 precision highp int;
 
-struct ObjectUniforms {
-    mat4x4 model;
-    mat4x4 normal_matrix;
-    vec4 color;
-    uvec4 outline;
+struct gen_gl_PerVertex {
+    vec4 gen_gl_Position;
+    float gen_gl_PointSize;
+    float gen_gl_ClipDistance[1];
+    float gen_gl_CullDistance[1];
 };
 struct FrameUniforms {
     mat4x4 view_proj;
@@ -17,48 +17,27 @@ struct FrameUniforms {
     vec4 light_color;
     vec4 viewport;
 };
-struct gen_gl_PerVertex {
-    vec4 gen_gl_Position;
-    float gen_gl_PointSize;
-    float gen_gl_ClipDistance[1];
-    float gen_gl_CullDistance[1];
+struct ObjectUniforms {
+    mat4x4 model;
+    mat4x4 normal_matrix;
+    vec4 color;
+    uvec4 outline;
 };
-struct VertexOutput {
-    vec4 member;
-    vec3 member_1;
-    vec4 gen_gl_Position;
-};
-layout(std140) uniform ObjectUniforms_block_0Vertex { ObjectUniforms _group_1_binding_0_vs; };
+gen_gl_PerVertex unnamed = gen_gl_PerVertex(vec4(0.0, 0.0, 0.0, 1.0), 1.0, float[1](0.0), float[1](0.0));
+
+layout(std140) uniform FrameUniforms_block_0Vertex { FrameUniforms _group_0_binding_0_vs; };
+
+layout(std140) uniform ObjectUniforms_block_1Vertex { ObjectUniforms _group_1_binding_0_vs; };
 
 vec3 in_position_1 = vec3(0.0);
 
-layout(std140) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
-
-vec4 v_clip = vec4(0.0);
-
-vec3 v_world = vec3(0.0);
-
-gen_gl_PerVertex unnamed = gen_gl_PerVertex(vec4(0.0, 0.0, 0.0, 1.0), 1.0, float[1](0.0), float[1](0.0));
-
 layout(location = 0) in vec3 _p2vs_location0;
-smooth out vec4 _vs2fs_location0;
-smooth out vec3 _vs2fs_location1;
 
 void main_1() {
-    vec4 world = vec4(0.0);
-    vec4 clip = vec4(0.0);
-    mat4x4 _e12 = _group_1_binding_0_vs.model;
-    vec3 _e13 = in_position_1;
-    world = (_e12 * vec4(_e13.x, _e13.y, _e13.z, 1.0));
-    mat4x4 _e20 = _group_0_binding_0_vs.view_proj;
-    vec4 _e21 = world;
-    clip = (_e20 * _e21);
-    vec4 _e23 = clip;
-    v_clip = _e23;
-    vec4 _e24 = world;
-    v_world = _e24.xyz;
-    vec4 _e26 = clip;
-    unnamed.gen_gl_Position = _e26;
+    mat4x4 _e8 = _group_0_binding_0_vs.view_proj;
+    mat4x4 _e10 = _group_1_binding_0_vs.model;
+    vec3 _e11 = in_position_1;
+    unnamed.gen_gl_Position = (_e8 * (_e10 * vec4(_e11.x, _e11.y, _e11.z, 1.0)));
     return;
 }
 
@@ -66,15 +45,10 @@ void main() {
     vec3 in_position = _p2vs_location0;
     in_position_1 = in_position;
     main_1();
-    float _e7 = unnamed.gen_gl_Position.y;
-    unnamed.gen_gl_Position.y = -(_e7);
-    vec4 _e9 = v_clip;
-    vec3 _e10 = v_world;
-    vec4 _e11 = unnamed.gen_gl_Position;
-    VertexOutput _tmp_return = VertexOutput(_e9, _e10, _e11);
-    _vs2fs_location0 = _tmp_return.member;
-    _vs2fs_location1 = _tmp_return.member_1;
-    gl_Position = _tmp_return.gen_gl_Position;
+    float _e5 = unnamed.gen_gl_Position.y;
+    unnamed.gen_gl_Position.y = -(_e5);
+    vec4 _e7 = unnamed.gen_gl_Position;
+    gl_Position = _e7;
     gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
     return;
 }

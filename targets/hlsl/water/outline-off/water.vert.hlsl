@@ -1,8 +1,9 @@
-struct ObjectUniforms {
-    row_major float4x4 model;
-    row_major float4x4 normal_matrix;
-    float4 color;
-    uint4 outline;
+struct gl_PerVertex {
+    float4 gl_Position : SV_Position;
+    float gl_PointSize;
+    float gl_ClipDistance[1];
+    float gl_CullDistance[1];
+    int _end_pad_0;
 };
 
 struct FrameUniforms {
@@ -14,18 +15,11 @@ struct FrameUniforms {
     float4 viewport;
 };
 
-struct gl_PerVertex {
-    float4 gl_Position : SV_Position;
-    float gl_PointSize;
-    float gl_ClipDistance[1];
-    float gl_CullDistance[1];
-    int _end_pad_0;
-};
-
-struct VertexOutput {
-    float4 member : LOC0;
-    float3 member_1 : LOC1;
-    float4 gl_Position : SV_Position;
+struct ObjectUniforms {
+    row_major float4x4 model;
+    row_major float4x4 normal_matrix;
+    float4 color;
+    uint4 outline;
 };
 
 gl_PerVertex Constructgl_PerVertex(float4 arg0, float arg1, float arg2[1], float arg3[1]) {
@@ -42,57 +36,26 @@ ret_ZeroValuearray1_float_ ZeroValuearray1_float_() {
     return (float[1])0;
 }
 
+static gl_PerVertex unnamed = Constructgl_PerVertex(float4(0.0, 0.0, 0.0, 1.0), 1.0, ZeroValuearray1_float_(), ZeroValuearray1_float_());
+cbuffer frame : register(b0) { FrameUniforms frame; }
 cbuffer object : register(b0, space1) { ObjectUniforms object; }
 static float3 in_position_1 = (float3)0;
-cbuffer frame : register(b0) { FrameUniforms frame; }
-static float4 v_clip = (float4)0;
-static float3 v_world = (float3)0;
-static gl_PerVertex unnamed = Constructgl_PerVertex(float4(0.0, 0.0, 0.0, 1.0), 1.0, ZeroValuearray1_float_(), ZeroValuearray1_float_());
-
-struct VertexOutput_main {
-    float4 member : LOC0;
-    float3 member_1 : LOC1;
-    float4 gl_Position : SV_Position;
-};
 
 void main_1()
 {
-    float4 world = (float4)0;
-    float4 clip_ = (float4)0;
-
-    float4x4 _e12 = object.model;
-    float3 _e13 = in_position_1;
-    world = mul(float4(_e13.x, _e13.y, _e13.z, 1.0), _e12);
-    float4x4 _e20 = frame.view_proj;
-    float4 _e21 = world;
-    clip_ = mul(_e21, _e20);
-    float4 _e23 = clip_;
-    v_clip = _e23;
-    float4 _e24 = world;
-    v_world = _e24.xyz;
-    float4 _e26 = clip_;
-    unnamed.gl_Position = _e26;
+    float4x4 _e8 = frame.view_proj;
+    float4x4 _e10 = object.model;
+    float3 _e11 = in_position_1;
+    unnamed.gl_Position = mul(mul(float4(_e11.x, _e11.y, _e11.z, 1.0), _e10), _e8);
     return;
 }
 
-VertexOutput ConstructVertexOutput(float4 arg0, float3 arg1, float4 arg2) {
-    VertexOutput ret = (VertexOutput)0;
-    ret.member = arg0;
-    ret.member_1 = arg1;
-    ret.gl_Position = arg2;
-    return ret;
-}
-
-VertexOutput_main main(float3 in_position : LOC0)
+float4 main(float3 in_position : LOC0) : SV_Position
 {
     in_position_1 = in_position;
     main_1();
-    float _e7 = unnamed.gl_Position.y;
-    unnamed.gl_Position.y = -(_e7);
-    float4 _e9 = v_clip;
-    float3 _e10 = v_world;
-    float4 _e11 = unnamed.gl_Position;
-    const VertexOutput vertexoutput = ConstructVertexOutput(_e9, _e10, _e11);
-    const VertexOutput_main vertexoutput_1 = { vertexoutput.member, vertexoutput.member_1, vertexoutput.gl_Position };
-    return vertexoutput_1;
+    float _e5 = unnamed.gl_Position.y;
+    unnamed.gl_Position.y = -(_e5);
+    float4 _e7 = unnamed.gl_Position;
+    return _e7;
 }

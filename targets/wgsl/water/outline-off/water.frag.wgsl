@@ -20,110 +20,135 @@ struct ObjectUniforms {
     outline: vec4<u32>,
 }
 
-var<private> v_clip_1: vec4<f32>;
+var<private> gl_FragCoord_1: vec4<f32>;
 @group(1) @binding(4) 
 var water_displacement_tex: texture_2d<f32>;
-@group(1) @binding(5) 
-var water_displacement_smp: sampler;
-var<private> v_world_1: vec3<f32>;
 @group(1) @binding(1) 
 var<uniform> water: WaterUniforms;
-@group(0) @binding(0) 
-var<uniform> frame: FrameUniforms;
 @group(1) @binding(2) 
 var water_reflection_tex: texture_2d<f32>;
-@group(1) @binding(3) 
-var water_reflection_smp: sampler;
+@group(0) @binding(0) 
+var<uniform> frame: FrameUniforms;
 var<private> out_color: vec4<f32>;
 @group(1) @binding(0) 
 var<uniform> object: ObjectUniforms;
 
 fn water_shadow_color_u0028_f1_u003b_vf3_u003b_vf3_u003b(mask: ptr<function, f32>, water_color: ptr<function, vec3<f32>>, shadow_color: ptr<function, vec3<f32>>) -> vec3<f32> {
-    let _e25 = (*mask);
-    let _e27 = (*shadow_color);
-    let _e28 = (*water_color);
-    return select(_e28, _e27, vec3((_e25 >= 0.5f)));
+    let _e24 = (*mask);
+    let _e26 = (*shadow_color);
+    let _e27 = (*water_color);
+    return select(_e27, _e26, vec3((_e24 >= 0.5f)));
 }
 
-fn water_displacement_offset_u0028_vf2_u003b_f1_u003b_vf2_u003b(rg: ptr<function, vec2<f32>>, amplitude: ptr<function, f32>, texel: ptr<function, vec2<f32>>) -> vec2<f32> {
-    var d: vec2<f32>;
+fn water_mirror_mask_u0028_t21_u003b_vi2_u003b_vi2_u003b(mask_1: texture_2d<f32>, pixel: ptr<function, vec2<i32>>, viewport: ptr<function, vec2<i32>>) -> f32 {
+    var size: vec2<i32>;
+    var q: vec2<i32>;
 
-    let _e26 = (*rg);
-    let _e33 = (*amplitude);
-    let _e34 = (*texel);
-    d = (((clamp(_e26, vec2(0f), vec2(1f)) * 2f) - vec2(1f)) * (_e34 * _e33));
-    let _e37 = (*amplitude);
-    let _e39 = d;
-    return select(_e39, vec2<f32>(0f, 0f), vec2((_e37 == 0f)));
+    let _e26 = textureDimensions(mask_1, 0i);
+    size = vec2<i32>(_e26);
+    let _e28 = (*pixel);
+    let _e29 = (*viewport);
+    let _e33 = size;
+    let _e35 = (*viewport);
+    q = ((clamp(_e28, vec2<i32>(0i, 0i), (_e29 - vec2(1i))) * _e33) / max(_e35, vec2<i32>(1i, 1i)));
+    let _e38 = q;
+    let _e39 = size;
+    let _e43 = textureLoad(mask_1, clamp(_e38, vec2<i32>(0i, 0i), (_e39 - vec2(1i))), 0i);
+    return _e43.w;
 }
 
-fn water_displacement_coord_u0028_vf2_u003b_vf4_u003b(world_xz: ptr<function, vec2<f32>>, displacement: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e24 = (*world_xz);
-    let _e26 = (*displacement)[1u];
-    let _e28 = (*displacement);
-    return ((_e24 * _e26) + _e28.zw);
-}
+fn water_displacement_px_u0028_t21_u003b_vi2_u003b_vf4_u003b(tex: texture_2d<f32>, pixel_1: ptr<function, vec2<i32>>, displacement: ptr<function, vec4<f32>>) -> vec2<i32> {
+    var size_1: vec2<i32>;
+    var cell: i32;
+    var tx: i32;
+    var ty: i32;
+    var t: vec2<i32>;
+    var rg: vec2<f32>;
+    var kx: i32;
+    var ky: i32;
+    var amplitude: i32;
 
-fn projective_uv_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e23 = (*clip);
-    let _e26 = (*clip)[3u];
-    return (((_e23.xy / vec2(_e26)) * 0.5f) + vec2(0.5f));
+    let _e33 = textureDimensions(tex, 0i);
+    size_1 = vec2<i32>(_e33);
+    let _e36 = (*displacement)[1u];
+    cell = max(i32(_e36), 1i);
+    let _e40 = (*pixel_1)[0u];
+    let _e42 = cell;
+    let _e45 = (*displacement)[2u];
+    tx = ((max(_e40, 0i) / _e42) + max(i32(_e45), 0i));
+    let _e50 = (*pixel_1)[1u];
+    let _e52 = cell;
+    let _e55 = (*displacement)[3u];
+    ty = ((max(_e50, 0i) / _e52) + max(i32(_e55), 0i));
+    let _e59 = tx;
+    let _e60 = tx;
+    let _e62 = size_1[0u];
+    let _e65 = size_1[0u];
+    let _e68 = ty;
+    let _e69 = ty;
+    let _e71 = size_1[1u];
+    let _e74 = size_1[1u];
+    t = vec2<i32>((_e59 - ((_e60 / _e62) * _e65)), (_e68 - ((_e69 / _e71) * _e74)));
+    let _e78 = t;
+    let _e79 = textureLoad(tex, _e78, 0i);
+    rg = _e79.xy;
+    let _e82 = rg[0u];
+    kx = i32(round((_e82 * 255f)));
+    let _e87 = rg[1u];
+    ky = i32(round((_e87 * 255f)));
+    let _e92 = (*displacement)[0u];
+    amplitude = i32(_e92);
+    let _e94 = kx;
+    let _e95 = kx;
+    let _e98 = amplitude;
+    let _e101 = ky;
+    let _e102 = ky;
+    let _e105 = amplitude;
+    return vec2<i32>(((((_e94 + _e95) - 255i) * _e98) / 255i), ((((_e101 + _e102) - 255i) * _e105) / 255i));
 }
 
 fn main_1() {
-    var uv: vec2<f32>;
-    var param: vec4<f32>;
-    var rg_1: vec2<f32>;
-    var param_1: vec2<f32>;
-    var param_2: vec4<f32>;
-    var offset: vec2<f32>;
-    var param_3: vec2<f32>;
+    var pixel_2: vec2<i32>;
+    var offset: vec2<i32>;
+    var param: vec2<i32>;
+    var param_1: vec4<f32>;
+    var mask_2: f32;
+    var param_2: vec2<i32>;
+    var param_3: vec2<i32>;
     var param_4: f32;
-    var param_5: vec2<f32>;
-    var mask_1: f32;
-    var param_6: f32;
-    var param_7: vec3<f32>;
-    var param_8: vec3<f32>;
+    var param_5: vec3<f32>;
+    var param_6: vec3<f32>;
 
-    let _e35 = v_clip_1;
-    param = _e35;
-    let _e36 = projective_uv_u0028_vf4_u003b((&param));
-    uv = _e36;
-    let _e37 = v_world_1;
-    param_1 = _e37.xz;
-    let _e40 = water.displacement;
-    param_2 = _e40;
-    let _e41 = water_displacement_coord_u0028_vf2_u003b_vf4_u003b((&param_1), (&param_2));
-    let _e42 = textureSample(water_displacement_tex, water_displacement_smp, _e41);
-    rg_1 = _e42.xy;
-    let _e44 = rg_1;
-    param_3 = _e44;
-    let _e47 = water.displacement[0u];
-    param_4 = _e47;
-    let _e49 = frame.viewport;
-    param_5 = _e49.zw;
-    let _e51 = water_displacement_offset_u0028_vf2_u003b_f1_u003b_vf2_u003b((&param_3), (&param_4), (&param_5));
-    offset = _e51;
-    let _e52 = uv;
-    let _e53 = offset;
-    let _e55 = textureSample(water_reflection_tex, water_reflection_smp, (_e52 + _e53));
-    mask_1 = _e55.w;
-    let _e57 = mask_1;
-    param_6 = _e57;
-    let _e59 = water.water_color;
-    param_7 = _e59.xyz;
-    let _e62 = water.shadow_color;
-    param_8 = _e62.xyz;
-    let _e64 = water_shadow_color_u0028_f1_u003b_vf3_u003b_vf3_u003b((&param_6), (&param_7), (&param_8));
-    out_color = vec4<f32>(_e64.x, _e64.y, _e64.z, 1f);
+    let _e31 = gl_FragCoord_1;
+    pixel_2 = vec2<i32>(_e31.xy);
+    let _e34 = pixel_2;
+    param = _e34;
+    let _e36 = water.displacement;
+    param_1 = _e36;
+    let _e37 = water_displacement_px_u0028_t21_u003b_vi2_u003b_vf4_u003b(water_displacement_tex, (&param), (&param_1));
+    offset = _e37;
+    let _e38 = pixel_2;
+    let _e39 = offset;
+    let _e42 = frame.viewport;
+    param_2 = (_e38 + _e39);
+    param_3 = vec2<i32>(_e42.xy);
+    let _e45 = water_mirror_mask_u0028_t21_u003b_vi2_u003b_vi2_u003b(water_reflection_tex, (&param_2), (&param_3));
+    mask_2 = _e45;
+    let _e46 = mask_2;
+    param_4 = _e46;
+    let _e48 = water.water_color;
+    param_5 = _e48.xyz;
+    let _e51 = water.shadow_color;
+    param_6 = _e51.xyz;
+    let _e53 = water_shadow_color_u0028_f1_u003b_vf3_u003b_vf3_u003b((&param_4), (&param_5), (&param_6));
+    out_color = vec4<f32>(_e53.x, _e53.y, _e53.z, 1f);
     return;
 }
 
 @fragment 
-fn main(@location(0) v_clip: vec4<f32>, @location(1) v_world: vec3<f32>) -> @location(0) vec4<f32> {
-    v_clip_1 = v_clip;
-    v_world_1 = v_world;
+fn main(@builtin(position) gl_FragCoord: vec4<f32>) -> @location(0) vec4<f32> {
+    gl_FragCoord_1 = gl_FragCoord;
     main_1();
-    let _e5 = out_color;
-    return _e5;
+    let _e3 = out_color;
+    return _e3;
 }
