@@ -11,25 +11,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT / "toolchain"), str(ROOT / "harness")]
-
+from _common import med                                  # noqa: E402  (sets sys.path)
 from toonflect.cache import Cache                       # noqa: E402
 from toonflect.paths import TARGETS, cache_dir          # noqa: E402
 from toonflect_harness import planner, runtimes         # noqa: E402
 from toonflect_harness.scenes import canonical, resolve_scene  # noqa: E402
-
-
-def med(xs):
-    xs = [x for x in xs if x is not None]
-    return statistics.median(xs) if xs else None
 
 
 def bench(scene_name, rt_name, runs, tmp: Path):

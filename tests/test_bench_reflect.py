@@ -1,0 +1,59 @@
+"""Smoke test of bench/bench_reflect.py: its core sweep on one scene, 1 run, scales 1 and 1/2."""
+from __future__ import annotations
+
+import importlib
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def bench():
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        yield importlib.import_module("bench_reflect")
+    finally:
+        sys.path.remove(str(ROOT / "bench"))
+
+
+def test_scene_variants_round_trip(bench):
+    """The TOML writer gives back what tomllib read, for every canonical scene, and a variant
+    changes only the reflectors' params."""
+    from toonflect_harness.scenes import SCENES_DIR
+    for p in sorted(SCENES_DIR.glob("*.toml")):
+        data = tomllib.loads(p.read_text())
+        assert tomllib.loads(bench.toml_dumps(data)) == data, p.name
+    p = SCENES_DIR / "curved-reflectors.toml"
+    data, var = tomllib.loads(p.read_text()), tomllib.loads(bench.variant_text(p, 0.5, 90.0))
+    assert var["name"] == data["name"]
+    for o, v in zip(data["objects"], var["objects"]):
+        if o["technique"] == "curved_mirror":
+            assert v["params"] == dict(o["params"], reflection_scale=0.5, fov_deg=90.0)
+        else:
+            assert v == o
+
+
+def test_sweep_smoke(bench, tmp_path):
+    res = bench.sweep_scene("planar-mirror", 1, tmp_path, scales=(1.0, 0.5), fovs=(),
+                            runtime_names=("vulkan-spirv", "gles-glsl310es"), log=lambda *a: None)
+    full, half = res["configs"]
+    assert (full["label"], half["label"]) == ("scale 1", "scale 1/2")
+    assert full["default"] and full["reference"] and not half["default"]
+    assert full["reflection_sizes"] == ["320x240"] and half["reflection_sizes"] == ["160x120"]
+    assert full["flip_mean"]["max"] == 0 and full["pixels_differing"]["max"] == 0
+    assert half["flip_mean"]["max"] > 0 and half["pixels_differing"]["max"] > 0
+    for c in (full, half):
+        t = c["timings"]["vulkan-spirv"]
+        assert t["gpu_ms"]["median"] > 0 and t["frame_ms"]["median"] > 0
+        assert c["same_image_as_vulkan-spirv"] == {"gles-glsl310es": True}
+    assert full["pareto"]        # nothing has less error; the half scale is on it unless slower
+    meta = {"date": "2000-01-01", "command": "test", "machine": {"cores": 1, "cpu": "cpu"}, "versions": {"x": "1"}}
+    md = bench.write_markdown([res], tmp_path / "reflection.md", meta, plot_name=None).read_text()
+    rows = [line for line in md.splitlines() if line.startswith("| planar-mirror |")]
+    assert len(rows) == 2
+    assert "**scale 1 (default, reference)**" in rows[0] and "0.0000 (0.0000)" in rows[0]
+    assert rows[1].split(" | ")[1] == "scale 1/2" and "0.0000 (0.0000)" not in rows[1]
