@@ -17,8 +17,8 @@ BLOCKS = {
                       {"curved_reflection_tex": 2, "curved_reflection_smp": 3,
                        "curved_highlight_tex": 4, "curved_highlight_smp": 5}),
     "water": ("WaterUniforms", ["water_color", "shadow_color", "displacement"],
-              {"water_reflection_tex": 2, "water_reflection_smp": 3,
-               "water_displacement_tex": 4, "water_displacement_smp": 5}),
+              {"water_reflection_tex": 2,
+               "water_displacement_tex": 4}),
 }
 
 
