@@ -52,6 +52,7 @@ def test_exact_pixels(results, script, glsl):
 
 
 def test_300es_and_310es_identical(results):
+    assert len(results["glsl300es"].images) == len(results["glsl310es"].images) > 0
     for a, b in zip(results["glsl300es"].images, results["glsl310es"].images):
         assert int(np.abs(a.astype(int) - b.astype(int)).max()) == 0
 
@@ -124,6 +125,7 @@ def test_matches_vulkan_if_present(script, results):
     if not ok:
         pytest.skip(why)
     vk = exec_vulkan.execute(script.dir)
+    assert len(vk.images) == len(results["glsl300es"].images) > 0
     for a, b in zip(vk.images, results["glsl300es"].images):
         assert int(np.abs(a.astype(int) - b.astype(int)).max()) == 0
 

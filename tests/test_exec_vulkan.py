@@ -339,6 +339,7 @@ def test_readback_of_intermediate_targets(tmp_path, spirv):
     (tmp_path / "b").mkdir()
     result = run(edit(mrt_script(tmp_path / "a", spirv), add))
     plain = run(mrt_script(tmp_path / "b", spirv))
+    assert len(result.images) == len(plain.images) > 0
     for a, b in zip(result.images, plain.images):
         assert_image(a, b)
     rb0, rb1 = result.readbacks

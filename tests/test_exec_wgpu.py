@@ -74,6 +74,7 @@ def test_identical_to_gles(result, script, glsl):
     if not ok:
         pytest.skip(why)
     gles = exec_gles.execute(script.dir, glsl=glsl)
+    assert len(result.images) == len(gles.images) == 2
     for a, b in zip(result.images, gles.images):
         assert _maxdiff(a, b) == 0
     # including triangle D's interpolated gradient, which has no exact expectation
@@ -89,6 +90,7 @@ def test_identical_to_vulkan_if_present(result, script):
     if not ok:
         pytest.skip(why)
     vk = exec_vulkan.execute(script.dir)
+    assert len(result.images) == len(vk.images) > 0
     for a, b in zip(result.images, vk.images):
         assert _maxdiff(a, b) == 0
 

@@ -111,6 +111,7 @@ def test_no_outline_scene_runs_no_outline_pass(tmp_path):
     assert plan.variants() == {"toon": {"outline-off"}}
     a = render.render_scene(str(tmp_path / "flat.toml"), ["vulkan-spirv"], tmp_path / "a", log=lambda m: None)
     b = render.render_scene(str(tmp_path / "flat.toml"), ["vulkan-spirv"], tmp_path / "b", skip=False, log=lambda m: None)
+    assert len(a.images["vulkan-spirv"]) == len(b.images["vulkan-spirv"]) == 2
     assert all(np.array_equal(x, y) for x, y in zip(a.images["vulkan-spirv"], b.images["vulkan-spirv"]))
 
 
