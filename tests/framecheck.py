@@ -18,8 +18,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "toolchain")]
-from toonflect_harness import planner, runtimes        # noqa: E402
-from toonflect_harness.scenes import resolve_scene      # noqa: E402
+from toonflect_harness import planner, render, runtimes   # noqa: E402
 
 
 # ------------------------------------------------------------------------- scene editing
@@ -103,20 +102,35 @@ class Frames:
     images: list[np.ndarray]
     readbacks: list[dict]
 
+    @property
+    def scene(self):
+        return self.plan.scene
+
+    def object_index(self, name: str) -> int:
+        return self.scene.object(name).index
+
+    def ids(self, f: int) -> np.ndarray:
+        """The "ids" G-buffer's object ids: object index + 1, 0 = background."""
+        return self.readbacks[f]["ids"][..., 0]
+
+    def outline(self, f: int) -> np.ndarray:
+        """Pixels the outline mask covers (alpha > 0)."""
+        return self.readbacks[f]["mask"][..., 3] > 0
+
 
 def render_reference(scene, tmp_path: Path, readback=(), skip: bool = True) -> Frames:
-    """Render on vulkan-spirv with validation; `readback` textures come back per frame."""
-    sc = resolve_scene(str(scene))
-    plan = planner.decide(sc, skip=skip)
-    em = planner.emit(plan, planner.Manifest(ROOT / "targets"))
-    for f in em.script["frames"]:
-        f["readback"] = [r for r in readback if r in em.script["textures"]]
-    d = planner.write(em, Path(tmp_path) / "script")
-    rt = runtimes.RUNTIMES[runtimes.REFERENCE]
-    prepared = runtimes.prepare(rt, em.script, d, Path(tmp_path) / "prepared")
-    res = rt.module().execute(prepared, validation=True, **rt.kwargs)
-    assert res.validation_messages == [], res.validation_messages[:3]
-    return Frames(plan, em.script, em.blobs, res.images, res.readbacks)
+    """Render on vulkan-spirv with validation (render.render_scene); `readback` textures come
+    back per frame."""
+    ref = runtimes.REFERENCE
+    run = render.render_scene(str(scene), [ref], Path(tmp_path), skip=skip, validation=True,
+                              readback=list(readback), log=lambda m: None)
+    assert not run.errors, run.errors
+    assert run.validation[ref] == [], run.validation[ref][:3]
+    images, readbacks = run.images[ref], run.readbacks[ref]
+    assert len(images) == len(readbacks) == run.plan.scene.frames
+    for rb in readbacks:
+        assert sorted(rb) == sorted(readback)
+    return Frames(run.plan, run.emitted.script, run.emitted.blobs, images, readbacks)
 
 
 def uniform_floats_finite(fr: Frames) -> bool:

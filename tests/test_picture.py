@@ -17,49 +17,21 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
+from framecheck import render_reference
 
 sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "toolchain")]
-from toonflect_harness import render, runtimes, textures  # noqa: E402
-from toonflect_harness.scenes import resolve_scene         # noqa: E402
+from toonflect_harness import textures                      # noqa: E402
 
-REF = runtimes.REFERENCE
 OUTLINE_RGB = (0, 0, 0)            # the pack's outline colour: black, as in the paper's figures
-
-
-# ------------------------------------------------------------------------------- helper
-class Frames:
-    """A scene rendered on the reference runtime with textures read back after every frame:
-    `images[f]` (H x W x 4 uint8) and `readbacks[f][texture]` (docs/framescript.md)."""
-
-    def __init__(self, spec: str, readback: list[str], out):
-        self.scene = resolve_scene(spec)
-        run = render.render_scene(spec, [REF], out, readback=readback, validation=True, log=lambda m: None)
-        assert not run.errors, run.errors
-        assert run.validation[REF] == [], run.validation[REF][:3]
-        self.images, self.readbacks = run.images[REF], run.readbacks[REF]
-        assert len(self.images) == len(self.readbacks) == self.scene.frames
-        for rb in self.readbacks:
-            assert sorted(rb) == sorted(readback)
-
-    def object_index(self, name: str) -> int:
-        return [o.name for o in self.scene.objects].index(name)
-
-    def ids(self, f: int) -> np.ndarray:
-        """The "ids" G-buffer's object ids: object index + 1, 0 = background."""
-        return self.readbacks[f]["ids"][..., 0]
-
-    def outline(self, f: int) -> np.ndarray:
-        """Pixels the outline mask covers (alpha > 0)."""
-        return self.readbacks[f]["mask"][..., 3] > 0
 
 
 @pytest.fixture(scope="module")
 def frames(tmp_path_factory):
     cache = {}
 
-    def get(spec: str) -> Frames:
+    def get(spec: str):
         if spec not in cache:
-            cache[spec] = Frames(spec, ["ids", "mask"], tmp_path_factory.mktemp(spec))
+            cache[spec] = render_reference(spec, tmp_path_factory.mktemp(spec), ["ids", "mask"])
         return cache[spec]
     return get
 

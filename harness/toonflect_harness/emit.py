@@ -104,6 +104,8 @@ class EmitContext:
         self.frame: dict | None = None
         self.fi = 0
         self.light = light
+        self._mesh_names: dict[int, str] = {}
+        self._frame_stage = manifest.block_stage("FrameUniforms")
 
     # -- data
     def blob(self, name: str, data: bytes) -> str:
@@ -147,7 +149,7 @@ class EmitContext:
 
     def camera_block(self, view) -> str:
         """Buffer `frame.<camera>`: the FrameUniforms block (include/frame_pars.glsl) of a view."""
-        st = self.manifest.block_stage("FrameUniforms")
+        st = self._frame_stage
         to_light = self.light.to_light if self.light else np.array([0.0, 1.0, 0.0])
         color = self.light.color if self.light else (1.0, 1.0, 1.0)
         w, h = view.size
@@ -163,7 +165,7 @@ class EmitContext:
     def mesh_buffers(self, obj) -> tuple[str, str, int]:
         """(vertex buffer, index buffer, index count); objects with equal mesh tables share them."""
         mesh = self.scene.mesh(obj)
-        names = self.__dict__.setdefault("_mesh_names", {})
+        names = self._mesh_names
         if id(mesh) not in names:
             n = f"mesh{len(names)}"
             names[id(mesh)] = n

@@ -71,10 +71,6 @@ class FrameGraph:
         self.nodes.append(node)
         return node
 
-    def current(self, resource: str) -> int:
-        """The version of `resource` a pass declared now would read (0: never written)."""
-        return self._version.get(resource, 0)
-
     # ---------------------------------------------------------------------------- compile
     def compile(self, outputs: list[str], cull: bool = True) -> list[Node]:
         """Order and cull; returns the kept passes in execution order."""

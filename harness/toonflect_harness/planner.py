@@ -36,17 +36,20 @@ from .technique import Draw, PlanError, Technique, View  # noqa: F401
 OUTPUT = "color"
 
 
+def _corners(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The 8 corners of an axis-aligned box, homogeneous (8 x 4)."""
+    return np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+
+
 def _outside_frustum(view_proj: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> bool:
     """Conservative: True only when all 8 corners lie outside one clip plane (Vulkan clip)."""
-    c = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    h = c @ view_proj.T
+    h = _corners(lo, hi) @ view_proj.T
     x, y, z, w = h[:, 0], h[:, 1], h[:, 2], h[:, 3]
     return bool(np.all(x < -w) or np.all(x > w) or np.all(y < -w) or np.all(y > w) or np.all(z < 0) or np.all(z > w))
 
 
 def _behind(plane: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> bool:
-    c = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    return bool(np.all(c @ plane[:3] + plane[3] < 0.0))
+    return bool(np.all(_corners(lo, hi) @ plane < 0.0))
 
 
 def check_params(scene: Scene) -> dict[str, dict]:

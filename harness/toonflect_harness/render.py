@@ -42,6 +42,8 @@ class SceneRun:
     validation: dict[str, list[str]] = field(default_factory=dict)
     frames: int = 0                                              # frames of the FrameScript
     readbacks: dict[str, list] = field(default_factory=dict)     # runtime -> Result.readbacks
+    plan: planner.Plan | None = None                             # what was rendered
+    emitted: planner.Emitted | None = None
 
 
 def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
@@ -59,7 +61,7 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
     sdir = Path(out) / scene.name
     script_dir = planner.write(emitted, sdir / "_script")
     (sdir / "plan.json").write_text(json.dumps(emitted.summary, indent=1) + "\n")
-    run = SceneRun(scene.name, emitted.summary, frames=len(emitted.script["frames"]))
+    run = SceneRun(scene.name, emitted.summary, frames=len(emitted.script["frames"]), plan=plan, emitted=emitted)
     cache = Cache(cache_dir())
     from tqdm import tqdm
     for name in tqdm(runtime_names, desc=scene.name, unit="runtime", leave=False, disable=None, file=sys.stderr):

@@ -52,13 +52,16 @@ class Param:
     hi: float | None = None
     choices: tuple = ()
 
+    def range(self) -> str:
+        lo = "-inf" if self.lo is None else f"{self.lo:g}"
+        hi = "inf" if self.hi is None else f"{self.hi:g}"
+        return f"{lo}..{hi}"
+
     def describe(self) -> str:
         if self.kind == "rgb":
             return "[r, g, b], 0..1"
         if self.kind in ("float", "int"):
-            lo = "-inf" if self.lo is None else f"{self.lo:g}"
-            hi = "inf" if self.hi is None else f"{self.hi:g}"
-            return f"{'number' if self.kind == 'float' else 'integer'}, {lo}..{hi}"
+            return f"{'number' if self.kind == 'float' else 'integer'}, {self.range()}"
         if self.kind == "choice":
             return " | ".join(repr(c) for c in self.choices)
         return {"bool": "true | false", "ramp": "name of a ramp", "texture": "name of a texture"}[self.kind]
@@ -78,7 +81,7 @@ class Param:
             if ok and self.hi is not None and v > self.hi:
                 ok = False
             if not ok:
-                fail(f"{'a number' if self.kind == 'float' else 'an integer'} in {self.describe().split(', ')[1]}"
+                fail(f"{'a number' if self.kind == 'float' else 'an integer'} in {self.range()}"
                      + (f" ({self.doc})" if self.doc else ""))
             return float(v) if self.kind == "float" else int(v)
         if self.kind == "bool":

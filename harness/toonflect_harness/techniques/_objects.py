@@ -1,5 +1,6 @@
 """Helpers shared by the techniques that draw scene objects (not a technique: no TECHNIQUE).
 
+`OUTLINE_WIDTH` and `REFLECTION_SCALE` are the params several techniques declare alike.
 `object_block` packs the ObjectUniforms block of include/object_pars.glsl into buffer
 `object.<name>`, the same in every pass of a frame. The object id written to the outline
 G-buffer is the object's index + 1 (0 is the background).
@@ -8,6 +9,14 @@ from __future__ import annotations
 
 from .. import xform
 from ..emit import pack
+from ..technique import Param
+
+# Declared by every technique whose objects take part in outlining (the outline technique
+# reads `outline_width`); 8 is the widest search radius variant of shaders/outline/.
+OUTLINE_WIDTH = Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, 8)
+# Declared by every reflector: the size of its reflection texture.
+REFLECTION_SCALE = Param("reflection_scale", "float", 1.0, "resolution of the reflection texture, relative to the frame",
+                         0.05, 1.0)
 
 
 def object_block(ec, obj, stage_entry: dict, color, outline_width: int = 0) -> str:

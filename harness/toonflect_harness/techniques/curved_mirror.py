@@ -18,10 +18,9 @@ import numpy as np
 
 from .. import reflect, textures, xform
 from ..emit import pack
-from ._objects import reflector_bindings
+from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings
 from ..technique import Draw, Param, Technique
 
-MAX_OUTLINE_WIDTH = 8
 DEFAULT_FOV_DEG = 120.0
 
 
@@ -75,8 +74,8 @@ class CurvedMirror(Technique):
                                                "e.g. generate = \"band\""),
         Param("highlight_offset", "float", 0.0, "added to N.V before the ramp lookup: moves the highlight over the object", -1.0, 1.0),
         Param("highlight_color", "rgb", (1.0, 1.0, 1.0), "colour of the curvature highlight"),
-        Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, MAX_OUTLINE_WIDTH),
-        Param("reflection_scale", "float", 1.0, "resolution of the reflection texture, relative to the frame", 0.05, 1.0),
+        OUTLINE_WIDTH,
+        REFLECTION_SCALE,
     )
 
     def views(self, ctx, obj, p, view):

@@ -12,10 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from .. import reflect, textures, xform
-from ._objects import reflector_bindings
+from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings
 from ..technique import Draw, Param, PlanError, Technique
 
-MAX_OUTLINE_WIDTH = 8
 
 
 class Mirror(Technique):
@@ -29,8 +28,8 @@ class Mirror(Technique):
         Param("streaks", "texture", None, "a name from [textures]: the binary streak texture (required with highlight)"),
         Param("highlight_color", "rgb", (1.0, 1.0, 1.0), "colour of the streaks"),
         Param("streak_weight", "float", 0.5, "weight of the view-dependent streak offset", -100.0, 100.0),
-        Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, MAX_OUTLINE_WIDTH),
-        Param("reflection_scale", "float", 1.0, "resolution of the reflection texture, relative to the frame", 0.05, 1.0),
+        OUTLINE_WIDTH,
+        REFLECTION_SCALE,
     )
 
     def check(self, scene, obj, p, at):

@@ -5,10 +5,9 @@ Draws one object per draw in any view. With a view that has the outline G-buffer
 """
 from __future__ import annotations
 
-from ._objects import object_block
+from ._objects import OUTLINE_WIDTH, object_block
 from ..technique import Draw, Param, Technique
 
-MAX_OUTLINE_WIDTH = 8
 
 
 class Toon(Technique):
@@ -17,7 +16,7 @@ class Toon(Technique):
     params = (
         Param("color", "rgb", (0.8, 0.8, 0.8), "material colour"),
         Param("ramp", "ramp", doc="a name from [ramps]: the N x 1 shading ramp, looked up with max(N.L, 0)"),
-        Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, MAX_OUTLINE_WIDTH),
+        OUTLINE_WIDTH,
     )
 
     def draw(self, ctx, obj, p, view):

@@ -18,10 +18,9 @@ import math
 
 from .. import reflect, textures, xform
 from ..emit import pack
-from ._objects import reflector_bindings
+from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings
 from ..technique import Draw, Param, PlanError, Technique
 
-MAX_OUTLINE_WIDTH = 8
 SCROLL_DIRECTION = (1.0, 0.5)     # texels per frame, times `speed`
 
 
@@ -37,8 +36,8 @@ class Water(Technique):
         Param("amplitude", "int", 3, "largest shift of the mask lookup, whole pixels", 0, 256),
         Param("cell", "int", 4, "framebuffer pixels per displacement texel (the ripple size)", 1, 256),
         Param("speed", "float", 4.0, "scroll of the displacement texture per frame, texels along (1, 0.5)", 0.0, 4096.0),
-        Param("outline_width", "int", 0, "outline width in pixels of the water surface itself (0: none)", 0, MAX_OUTLINE_WIDTH),
-        Param("reflection_scale", "float", 1.0, "resolution of the reflection mask, relative to the frame", 0.05, 1.0),
+        OUTLINE_WIDTH,
+        REFLECTION_SCALE,
     )
 
     def check(self, scene, obj, p, at):
