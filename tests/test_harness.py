@@ -67,7 +67,7 @@ def test_all_runtimes_bit_exact_with_the_reference(scene, tmp_path):
         assert run.validation[rt] == [], (rt, run.validation[rt][:3])
         assert len(run.images[rt]) == len(ref), rt
         for i, img in enumerate(run.images[rt]):
-            assert img.shape == (240, 320, 4)
+            assert img.shape == (resolve_scene(scene).size[1], resolve_scene(scene).size[0], 4)
             d = int(np.abs(img.astype(int) - ref[i].astype(int)).max())
             assert d == 0, f"{scene}/{rt}/{i}: max difference {d}"
     # the picture is not empty: several distinct colours, outlines (black) present

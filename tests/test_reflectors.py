@@ -10,7 +10,7 @@ from framecheck import (ROOT, cameras, obj, pixel_rays, render_reference, scene_
                         scene_variant, uniform_floats_finite)
 from toonflect_harness import planner, render, runtimes, textures, xform   # noqa: E402
 from toonflect_harness.scenes import resolve_scene                           # noqa: E402
-from toonflect_harness.techniques import curved_mirror                       # noqa: E402
+from toonflect_harness import reflect                                       # noqa: E402
 
 ALL = list(runtimes.RUNTIMES)
 
@@ -108,9 +108,9 @@ def test_the_chosen_box_side_matches_numpy_for_100_random_views():
         centre = sc.mesh(o).center
         for _ in range(100):
             eye = rng.normal(size=3) * rng.uniform(0.5, 20.0) + model[:3, 3]
-            got = curved_mirror.facing_face(sc, o, 0, eye)
+            got = reflect.facing_face(sc, o, 0, eye)
             assert got == _independent_face(model, centre, eye), (name, eye)
-            n, c = curved_mirror.box_faces(sc, o, 0)[got]
+            n, c = reflect.box_faces(sc, o, 0)[got]
             assert float(n @ (eye - c)) > -1e-9 or np.linalg.norm(eye - model[:3, 3]) < 2.0   # faces the eye
 
 

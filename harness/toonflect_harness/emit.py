@@ -26,6 +26,7 @@ FMT = {"vec2<f32>": "float32x2", "vec3<f32>": "float32x3", "vec4<f32>": "float32
 VERTEX_ATTRS = {0: 0, 1: 12, 2: 24}      # location -> byte offset in the 32-byte vertex
 ALPHA_BLEND = {"color": {"op": "add", "src": "src-alpha", "dst": "one-minus-src-alpha"},
                "alpha": {"op": "add", "src": "zero", "dst": "one"}}
+MAX_BLEND = {"color": {"op": "max", "src": "one", "dst": "one"}, "alpha": {"op": "max", "src": "one", "dst": "one"}}
 
 
 class Manifest:
@@ -124,10 +125,13 @@ class EmitContext:
         return name
 
     def target_texture(self, name: str, fmt: str, size: tuple[int, int], sampled: bool = True) -> str:
+        """A render target, created on first use; a later use with `sampled` makes it sampled."""
         T = self.script["textures"]
         if name not in T:
             T[name] = {"width": size[0], "height": size[1], "format": fmt, "data": None,
                        "sampled": sampled, "render_target": True}
+        elif sampled:
+            T[name]["sampled"] = True
         return name
 
     def frame_buffer(self, name: str, data: bytes) -> str:
@@ -193,7 +197,9 @@ class EmitContext:
         return key
 
     def pipeline(self, tech: str, variant: str, program: str, targets: list[dict], mirrored: bool,
-                 blend: dict | None = None, depth: bool = True) -> str:
+                 blend: dict | None = None, depth: bool = True, depth_write: bool = True) -> str:
+        """A pipeline of `program`; `depth` False: no depth attachment; `depth_write` False: the
+        depth test stays on (less) and nothing is written (what draws over the opaque scene)."""
         prog = self.manifest.program(tech, program)
         name = f"{tech}.{variant}.{program}{'.mirrored' if mirrored else ''}.{'+'.join(t['format'] for t in targets)}"
         P = self.script["pipelines"]
@@ -209,7 +215,7 @@ class EmitContext:
         P[name] = {
             "vertex": vkey, "fragment": fkey, "vertex_layout": layout, "topology": "triangle-list",
             "cull": "back" if layout else "none", "front_face": "cw" if mirrored else "ccw",
-            "depth": {"format": "depth32float", "test": "less", "write": True} if depth else None,
+            "depth": {"format": "depth32float", "test": "less", "write": depth_write} if depth else None,
             "color": [dict(t, blend=(blend if i == 0 else None), write_mask="rgba") for i, t in enumerate(targets)],
         }
         return name

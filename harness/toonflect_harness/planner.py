@@ -9,7 +9,8 @@ Contract
   - per view, a shade pass with one draw per object the view includes, minus the draws
     culled: outside the view frustum, wholly behind the view's clip plane, or what the
     object's technique reports (`Technique.cull`);
-  - the passes screen-space techniques add after a view's shade pass (`Technique.post`);
+  - the passes techniques add after a view's shade pass (`Technique.post`, in post order:
+    outlines, then what draws over the opaque scene);
   - then the graph orders the passes and culls every pass whose outputs nothing kept reads.
   With `skip=False` (`--no-skip`) nothing is culled and techniques take their widest
   choices; both give the same image, pixel for pixel (tests).
@@ -160,12 +161,13 @@ def _setup_view(ctx: PlanContext, g: FrameGraph, view: View, skipped: list[str])
                 continue
         drawn.append((o, t, p))
     posts = []
-    for t in techniques.REGISTRY.values():
+    for t in sorted(techniques.REGISTRY.values(), key=lambda t: t.post_order):
         post = t.post(ctx, view, drawn)
         if isinstance(post, str):                # not applied, and why
             skipped.append(f"{view.pass_name(t.name)}: {post}")
         elif post is not None:
             view.targets.extend(post.targets)
+            skipped.extend(post.skipped)
             posts.append(post)
     draws = [d for d in (t.draw(ctx, o, p, view) for o, t, p in drawn) if d is not None]
     reads = tuple(dict.fromkeys(r for d in draws for r in d.reads))

@@ -15,8 +15,10 @@ listing the package; it never names one. A technique declares:
   away, ...), or None. The planner culls draws outside the view frustum itself.
 - `draw(ctx, obj, p, view)`: a `Draw`: its variant, the transient resources it reads, and a
   `build(ec, frame)` that returns the FrameScript draw.
-- `post(ctx, view, drawn)`: for screen-space techniques, the extra render targets the view's
-  shade pass must write and the passes that follow it (`Post`), or None.
+- `post(ctx, view, drawn)`: the extra render targets the view's shade pass must write and
+  the passes that follow it (`Post`), or None, or a reason (str) why none are needed. Used by
+  screen-space techniques (outlines) and by what draws after the opaque scene (glass). Posts
+  are set up in `post_order` (then name order): a higher order runs on what the lower left.
 - `choose(ctx)`: plan-wide choices (e.g. a search radius from the widest parameter in the
   scene); stored in `ctx.choices`.
 
@@ -153,6 +155,7 @@ class Draw:
 class Post:
     targets: list[Target]                 # extra attachments of the view's shade pass
     nodes: Callable[[], list]             # the passes after it (graph.Node), made once the shade pass is declared
+    skipped: list[str] = field(default_factory=list)   # "what: why" of parts left out
 
 
 class Technique:
@@ -160,6 +163,7 @@ class Technique:
     params: tuple[Param, ...] = ()
     reflected: bool = True
     summary: str = ""
+    post_order: int = 0
 
     def check(self, scene, obj, p: dict, at: str) -> None:
         """Checks beyond single params (a required mesh kind, a param required by another)."""

@@ -1,11 +1,13 @@
 """Helpers shared by the techniques that draw scene objects (not a technique: no TECHNIQUE).
 
 `OUTLINE_WIDTH` and `REFLECTION_SCALE` are the params several techniques declare alike.
-`object_block` packs the ObjectUniforms block of include/object_pars.glsl into buffer
+`surface_frame` is the streak frame of a planar surface. `object_block` packs the ObjectUniforms block of include/object_pars.glsl into buffer
 `object.<name>`, the same in every pass of a frame. The object id written to the outline
 G-buffer is the object's index + 1 (0 is the background).
 """
 from __future__ import annotations
+
+import numpy as np
 
 from .. import xform
 from ..emit import pack
@@ -45,3 +47,17 @@ def reflector_bindings(ec, view, obj, stage_entry: dict, color, outline_width: i
         if extra[1] is not None:
             binds.append({"set": 1, "binding": 5, "kind": "sampler", "resource": extra[1]})
     return binds
+
+
+def surface_frame(scene, obj, frame: int):
+    """(centre P, unit u, width, unit v, height) of a surface's bounding box in world space, u and v
+    along the mesh's x and z: where the moving streak highlight of a planar surface (mirror,
+    glass) is attached (include/mirror_streak.glsl)."""
+    model = scene.model(obj, frame)
+    mesh = scene.mesh(obj)
+    ex = mesh.extent
+    u = model[:3, :3] @ np.array([1.0, 0.0, 0.0])
+    v = model[:3, :3] @ np.array([0.0, 0.0, 1.0])
+    width, height = float(np.linalg.norm(u)) * ex[0], float(np.linalg.norm(v)) * ex[2]
+    center = (model @ np.array([*mesh.center, 1.0]))[:3]
+    return center, u / np.linalg.norm(u), width, v / np.linalg.norm(v), height

@@ -14,52 +14,12 @@ colour (type II curved keeps the highlight).
 """
 from __future__ import annotations
 
-import numpy as np
-
-from .. import reflect, textures, xform
+from .. import reflect, textures
 from ..emit import pack
 from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings
 from ..technique import Draw, Param, Technique
 
 DEFAULT_FOV_DEG = 120.0
-
-
-def box_faces(scene, obj, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
-    """The six faces of the object's bounding box in world space: (unit outward normal, centre),
-    in the order +x, -x, +y, -y, +z, -z of object space."""
-    model = scene.model(obj, frame)
-    mesh = scene.mesh(obj)
-    nm = xform.normal_matrix(model)[:3, :3]
-    half = mesh.extent / 2.0
-    out = []
-    for axis in range(3):
-        for sign in (1.0, -1.0):
-            e = np.zeros(3)
-            e[axis] = sign
-            n = nm @ e
-            n = n / np.linalg.norm(n)
-            c = (model @ np.array([*(mesh.center + e * half), 1.0]))[:3]
-            out.append((n, c))
-    return out
-
-
-def facing_face(scene, obj, frame: int, eye: np.ndarray) -> int:
-    """Index (into box_faces) of the face most aligned with the direction to the eye. An eye at
-    the box centre (no direction) takes the first face."""
-    model = scene.model(obj, frame)
-    centre = (model @ np.array([*scene.mesh(obj).center, 1.0]))[:3]
-    d = np.asarray(eye, dtype=np.float64) - centre
-    ln = float(np.linalg.norm(d))
-    if not ln > 1e-12:
-        return 0
-    d = d / ln
-    scores = [float(n @ d) for n, _ in box_faces(scene, obj, frame)]
-    return int(np.argmax(scores))
-
-
-def reflection_plane(scene, obj, frame: int, eye) -> np.ndarray:
-    n, c = box_faces(scene, obj, frame)[facing_face(scene, obj, frame, eye)]
-    return xform.plane(n, c)
 
 
 class CurvedMirror(Technique):
@@ -79,7 +39,7 @@ class CurvedMirror(Technique):
     )
 
     def views(self, ctx, obj, p, view):
-        plane = reflection_plane(ctx.scene, obj, ctx.frame, view.eye)
+        plane = reflect.box_side_plane(ctx.scene, obj, ctx.frame, view.eye)
         return [reflect.reflection_view(ctx, name=f"reflect.{obj.name}", camera=obj.name,
                                         texture=f"reflection.{obj.name}", plane=plane, by=obj.name,
                                         clear=[*ctx.scene.background, 1.0], scale=p["reflection_scale"],

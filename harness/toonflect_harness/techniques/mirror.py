@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import reflect, textures, xform
-from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings
+from ._objects import OUTLINE_WIDTH, REFLECTION_SCALE, reflector_bindings, surface_frame
 from ..technique import Draw, Param, PlanError, Technique
 
 
@@ -69,21 +69,9 @@ class Mirror(Technique):
         return Draw(obj, self.name, variant, build, reads=(texture,))
 
 
-def mirror_geometry(scene, obj, frame: int):
-    """(centre P, unit u, width, unit v, height) of a plane mirror's bounding box in world space."""
-    model = scene.model(obj, frame)
-    mesh = scene.mesh(obj)
-    ex = mesh.extent
-    u = model[:3, :3] @ np.array([1.0, 0.0, 0.0])
-    v = model[:3, :3] @ np.array([0.0, 0.0, 1.0])
-    width, height = float(np.linalg.norm(u)) * ex[0], float(np.linalg.norm(v)) * ex[2]
-    center = (model @ np.array([*mesh.center, 1.0]))[:3]
-    return center, u / np.linalg.norm(u), width, v / np.linalg.norm(v), height
-
-
 def mirror_block(stage_entry, scene, obj, frame: int, p: dict) -> bytes:
     from ..emit import pack
-    center, u, width, v, height = mirror_geometry(scene, obj, frame)
+    center, u, width, v, height = surface_frame(scene, obj, frame)
     return pack(stage_entry, 1, 1, {
         "center": [*center, 1.0],
         "axis_u": [*u, width],
