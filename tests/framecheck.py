@@ -93,6 +93,77 @@ def cameras(d: dict, poses: list[tuple[list, list]]) -> None:
                            for i, (p, t) in enumerate(poses)]
 
 
+# ------------------------------------------------------------------------- planar surfaces
+def streak_offset(sc, mirror, frame: int) -> np.ndarray:
+    """The paper's streak texture offset: the eye V minus the centre P of the mirror's
+    bounding box in world space, along the mirror's tangents, divided by its size, weighted:
+    ((V - P).u / width, (V - P).v / height) * weight. From the scene alone."""
+    model = sc.model(mirror, frame)
+    mesh = sc.mesh(mirror)
+    eye = sc.camera_pose(frame).position
+    p = (model @ np.array([*mesh.center, 1.0]))[:3]
+    u = model[:3, :3] @ np.array([1.0, 0.0, 0.0])      # the plane mesh: u along x, v along z
+    v = model[:3, :3] @ np.array([0.0, 0.0, 1.0])
+    width, height = np.linalg.norm(u) * mesh.extent[0], np.linalg.norm(v) * mesh.extent[2]
+    u, v = u / np.linalg.norm(u), v / np.linalg.norm(v)
+    return np.array([(eye - p) @ u / width, (eye - p) @ v / height]) * mirror.params["streak_weight"]
+
+
+def plane_hit(sc, mirror, frame: int) -> tuple[np.ndarray, np.ndarray]:
+    """(H x W x 2, H x W): a plane object's surface coordinates where each pixel centre's view
+    ray meets its plane (the plane mesh: u = x / width + 0.5, v = z / depth + 0.5), and the
+    depth-buffer value (clip z / w) of that point. From the scene alone."""
+    w, h = sc.size
+    model = sc.model(mirror, frame)
+    mesh = sc.mesh(mirror)
+    inv = np.linalg.inv(sc.projection(frame) @ sc.view(frame))
+    ys, xs = np.mgrid[0:h, 0:w]
+    ndc = np.stack([(xs + 0.5) / w * 2 - 1, (ys + 0.5) / h * 2 - 1], axis=-1)   # Vulkan: y down
+
+    def unproject(z):
+        c = np.concatenate([ndc, np.full((h, w, 1), z), np.ones((h, w, 1))], axis=-1) @ inv.T
+        return c[..., :3] / c[..., 3:]
+
+    origin = unproject(0.0)
+    ray = unproject(1.0) - origin
+    centre = (model @ np.array([*mesh.center, 1.0]))[:3]
+    normal = model[:3, :3] @ np.array([0.0, 1.0, 0.0])
+    t = ((centre - origin) @ normal) / (ray @ normal)
+    hit = origin + t[..., None] * ray
+    hom = np.concatenate([hit, np.ones((h, w, 1))], axis=-1)
+    local = hom @ np.linalg.inv(model).T
+    clip = hom @ (sc.projection(frame) @ sc.view(frame)).T
+    uv = np.stack([(local[..., 0] - mesh.bounds_min[0]) / mesh.extent[0],
+                   (local[..., 2] - mesh.bounds_min[2]) / mesh.extent[2]], axis=-1)
+    return uv, clip[..., 2] / clip[..., 3]
+
+
+EDGE_TOLERANCE = 0.01      # texels: a mismatch is allowed only this close to a streak edge
+
+
+class Streaks:
+    """A binary streak texture (H x W x 4 uint8, white = streak) sampled as the shaders do:
+    nearest, repeat, row 0 at v = 0."""
+
+    def __init__(self, rgba: np.ndarray):
+        self.tex = rgba[..., 0] == 255
+        self.size = np.array([self.tex.shape[1], self.tex.shape[0]])
+
+    def at(self, st: np.ndarray) -> np.ndarray:
+        i = np.floor(st * self.size).astype(int) % self.size
+        return self.tex[i[..., 1], i[..., 0]]
+
+    def far_from_edge(self, st: np.ndarray, value: np.ndarray) -> np.ndarray:
+        """Where every sample within EDGE_TOLERANCE texels of st agrees with `value`."""
+        d = EDGE_TOLERANCE / self.size
+        return np.all([self.at(st + np.array([a, b]) * d) == value for a in (-1, 0, 1) for b in (-1, 0, 1)], axis=0)
+
+
+def mirror_uv(sc, mirror, frame: int) -> np.ndarray:
+    """H x W x 2: the surface coordinates of plane_hit."""
+    return plane_hit(sc, mirror, frame)[0]
+
+
 # ------------------------------------------------------------------------- rendering
 @dataclass
 class Frames:

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from framecheck import render_reference
+from framecheck import EDGE_TOLERANCE, Streaks, mirror_uv, render_reference, streak_offset
 
 sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "toolchain")]
 from toonflect_harness import textures                      # noqa: E402
@@ -128,46 +128,6 @@ def test_outline_mask_is_the_dilation_of_the_id_buffer(frames, spec):
 
 
 # ------------------------------------------------------------------------ mirror streaks
-def streak_offset(sc, mirror, frame: int) -> np.ndarray:
-    """The paper's streak texture offset: the eye V minus the centre P of the mirror's
-    bounding box in world space, along the mirror's tangents, divided by its size, weighted:
-    ((V - P).u / width, (V - P).v / height) * weight. From the scene alone."""
-    model = sc.model(mirror, frame)
-    mesh = sc.mesh(mirror)
-    eye = sc.camera_pose(frame).position
-    p = (model @ np.array([*mesh.center, 1.0]))[:3]
-    u = model[:3, :3] @ np.array([1.0, 0.0, 0.0])      # the plane mesh: u along x, v along z
-    v = model[:3, :3] @ np.array([0.0, 0.0, 1.0])
-    width, height = np.linalg.norm(u) * mesh.extent[0], np.linalg.norm(v) * mesh.extent[2]
-    u, v = u / np.linalg.norm(u), v / np.linalg.norm(v)
-    return np.array([(eye - p) @ u / width, (eye - p) @ v / height]) * mirror.params["streak_weight"]
-
-
-def mirror_uv(sc, mirror, frame: int) -> np.ndarray:
-    """H x W x 2: the mirror's surface coordinates where each pixel centre's view ray meets
-    the mirror plane (the plane mesh: u = x / width + 0.5, v = z / depth + 0.5)."""
-    w, h = sc.size
-    model = sc.model(mirror, frame)
-    mesh = sc.mesh(mirror)
-    inv = np.linalg.inv(sc.projection(frame) @ sc.view(frame))
-    ys, xs = np.mgrid[0:h, 0:w]
-    ndc = np.stack([(xs + 0.5) / w * 2 - 1, (ys + 0.5) / h * 2 - 1], axis=-1)   # Vulkan: y down
-
-    def unproject(z):
-        c = np.concatenate([ndc, np.full((h, w, 1), z), np.ones((h, w, 1))], axis=-1) @ inv.T
-        return c[..., :3] / c[..., 3:]
-
-    origin = unproject(0.0)
-    ray = unproject(1.0) - origin
-    centre = (model @ np.array([*mesh.center, 1.0]))[:3]
-    normal = model[:3, :3] @ np.array([0.0, 1.0, 0.0])
-    t = ((centre - origin) @ normal) / (ray @ normal)
-    hit = origin + t[..., None] * ray
-    local = np.concatenate([hit, np.ones((h, w, 1))], axis=-1) @ np.linalg.inv(model).T
-    return np.stack([(local[..., 0] - mesh.bounds_min[0]) / mesh.extent[0],
-                     (local[..., 2] - mesh.bounds_min[2]) / mesh.extent[2]], axis=-1)
-
-
 EDGE_TOLERANCE = 0.01      # texels: a mismatch is allowed only this close to a streak edge
 
 
@@ -186,17 +146,8 @@ def test_planar_mirror_streaks_follow_the_view_dependent_offset(frames):
     assert mirror.params["highlight"] and mirror.params.get("reflectivity", 1.0) == 1.0
     white = np.array(mirror.params.get("highlight_color", [1.0, 1.0, 1.0]))
     assert np.all(white == 1.0)         # the streak colour is pure white
-    tex = textures.streaks(**sc.textures[mirror.params["streaks"]].params)[..., 0] == 255
-    size = np.array([tex.shape[1], tex.shape[0]])
-
-    def streak(st):                     # nearest, repeat; texture row 0 is v = 0
-        i = np.floor(st * size).astype(int) % size
-        return tex[i[..., 1], i[..., 0]]
-
-    def far_from_edge(st, value):
-        d = EDGE_TOLERANCE / size
-        return np.all([streak(st + np.array([a, b]) * d) == value
-                       for a in (-1, 0, 1) for b in (-1, 0, 1)], axis=0)
+    tex = Streaks(textures.streaks(**sc.textures[mirror.params["streaks"]].params))
+    streak, far_from_edge = tex.at, tex.far_from_edge
 
     offsets = [streak_offset(sc, mirror, f) for f in range(sc.frames)]
     assert len({tuple(o) for o in offsets}) == sc.frames            # the camera moves: so does the offset
