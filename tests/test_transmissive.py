@@ -352,6 +352,8 @@ def test_no_type_v_images_for_a_pane_facing_away_or_off_screen(tmp_path):
         assert any(f"draw {PANE}: the surface faces away" in x for x in f["skipped"])
         assert any("draw mirror_a: outside the view frustum" in x for x in f["skipped"])
         assert any(x.startswith(f"behind.{PANE}.shade") for x in f["skipped"])
+    s = planner.decide(resolve_scene("reflectors")).frames[0].skipped
+    assert "behind.pane_b.shade draw red_block: wholly in front of the surface (not seen through it)" in s
 
 
 def test_curved_type_v_on_every_runtime(tmp_path):

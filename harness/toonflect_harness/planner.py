@@ -153,7 +153,7 @@ def _setup_view(ctx: PlanContext, g: FrameGraph, view: View, skipped: list[str])
             lo, hi = scene.world_bounds(o, f)
             why = t.cull(ctx, o, p, view)
             if why is None and view.clip_plane is not None and _behind(view.clip_plane, lo, hi):
-                why = "wholly behind the reflection plane"
+                why = view.clip_why
             elif why is None and _outside_frustum(view.view_proj, lo, hi):
                 why = "outside the view frustum"
             if why:

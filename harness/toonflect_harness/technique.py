@@ -128,6 +128,7 @@ class View:
     outlines: bool = True          # screen-space post passes (outlines) may run on it
     include: Callable[[Any], bool] | None = None     # which objects it draws (None: all)
     clip_plane: np.ndarray | None = None              # world plane; what lies wholly behind is culled
+    clip_why: str = "wholly behind the reflection plane"   # the reason given for that cull
     by: str = ""                   # the object whose draw reads it
     targets: list[Target] = field(default_factory=list)
 

@@ -90,7 +90,8 @@ class ReflectTransmit(Technique):
                      view=view.view, color=ctx.sized(f"transmission.{obj.name}", size), size=size, clear=bg,
                      mirrored=view.mirrored, outlines=both or p["importance"] == "transmission",
                      include=lambda o: ctx.technique_of(o).reflected,
-                     clip_plane=None if curved else -plane, by=obj.name)
+                     clip_plane=None if curved else -plane, by=obj.name,
+                     clip_why="wholly in front of the surface (not seen through it)")
         return [rview, tview]
 
     def cull(self, ctx, obj, p, view):
