@@ -379,3 +379,46 @@ def test_curved_type_v_on_every_runtime(tmp_path):
     on = fr.ids(0) == fr.object_index(PANE) + 1
     white = np.all(fr.images[0][..., :3] == 255, axis=-1)
     assert (on & white).sum() > 30, "no curvature highlight on the curved pane"
+
+
+# ------------------------------------------------------------------------------ stress
+def test_stress_glass_poses_and_shapes(tmp_path):
+    """Camera on the shield's plane, inside the car, grazing the pane and behind it; a curved
+    (sphere) glass with flatten from 0 to 1e6 beside it: every runtime renders the same, with
+    finite uniforms and read-backs."""
+    from test_reflectors import _all_runtimes_exact_and_finite
+    from framecheck import cameras
+
+    def edit(d):
+        g = obj(d, "windshield")
+        cameras(d, [([0.0, 1.18, 0.35], [0.0, 1.4, 5.0]),           # at the pane's centre
+                    ([0.0, 1.1, -0.2], [0.0, 1.1, 5.0]),            # inside the car, looking out
+                    ([3.0, 1.31, 0.93], [-3.0, 1.1, -0.1]),         # grazing the pane (1.3, 0.9: a pixel centre on a shared toon edge, the GL tie-break of test_harness)
+                    ([0.0, 2.5, -3.0], [0.0, 1.0, 1.0])])           # behind the car
+        d["objects"].append({"name": "bubble", "mesh": {"kind": "sphere", "radius": 0.5, "segments": 24, "rings": 12},
+                             "transform": {"translate": [1.6, 1.0, 1.5]}, "technique": "transparent",
+                             "params": {"streaks": g["params"]["streaks"], "flatten": True,
+                                        "flatten_near": 0.0, "flatten_far": 1e6}})
+        g["params"].update(flatten_near=1e6, flatten_far=1e6)
+    path = scene_variant("car-windshield", tmp_path, edit, as_name="stress-glass")
+    _all_runtimes_exact_and_finite(path, tmp_path, ["depth"])
+
+
+def test_stress_type_v_poses(tmp_path):
+    """Camera on the pane's plane, grazing it, behind it (the draw is culled), and a curved
+    type V box next to it with thresholds at their extremes."""
+    from test_reflectors import _all_runtimes_exact_and_finite
+    from framecheck import cameras
+
+    def edit(d):
+        cameras(d, [([-0.9, 1.05, -1.0], [-0.9, 1.05, 5.0]),        # in the pane
+                    ([-0.9, 1.05, -0.98], [3.0, 1.0, -1.0]),        # grazing it
+                    ([-0.9, 1.5, -3.5], [-0.9, 1.0, 3.0])])         # behind it
+        obj(d, PANE)["params"].update(threshold=0.0, t=0.0, k_sub=16.0, k_add=0.0)
+        d["objects"].append({"name": "glass_box", "mesh": {"kind": "box", "size": [0.6, 0.9, 0.6]},
+                             "transform": {"translate": [0.0, 0.45, 0.6], "rotate_deg": [0.0, 30.0, 0.0]},
+                             "technique": "reflect_transmit",
+                             "params": {"shape": "curved", "highlight_ramp": "rim", "threshold": 3.0, "t": 3.0,
+                                        "transmission_scale": 0.05, "reflection_scale": 0.05, "outline_width": 1}})
+    path = scene_variant("reflectors", tmp_path, edit, as_name="stress-type-v")
+    _all_runtimes_exact_and_finite(path, tmp_path, [f"reflection.{PANE}", f"transmission.{PANE}"])
