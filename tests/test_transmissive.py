@@ -422,3 +422,27 @@ def test_stress_type_v_poses(tmp_path):
                                         "transmission_scale": 0.05, "reflection_scale": 0.05, "outline_width": 1}})
     path = scene_variant("reflectors", tmp_path, edit, as_name="stress-type-v")
     _all_runtimes_exact_and_finite(path, tmp_path, [f"reflection.{PANE}", f"transmission.{PANE}"])
+
+
+def test_glass_is_drawn_in_a_mirrors_reflection_too(tmp_path):
+    """A pane between the camera and planar-mirror's mirror: the reflection view runs its own
+    glass passes over its own depth (`reflect.mirror.transparent*`), the pane is two-sided, and
+    the reflection shows its streaks (a green highlight: MAX only raises green)."""
+    def add_pane(d):
+        d["textures"]["pane_streaks"] = {"generate": "streaks", "params": {"size": 64, "count": 3, "seed": 3}}
+        d["objects"].append({"name": "pane", "mesh": {"kind": "plane", "size": [1.2, 1.2]},
+                             "transform": {"translate": [0.0, 0.8, 1.5], "rotate_deg": [90.0, 0.0, 0.0]},
+                             "technique": "transparent",
+                             "params": {"streaks": "pane_streaks", "highlight_color": [0.0, 1.0, 0.0],
+                                        "flatten": True}})
+    with_pane = render_reference(scene_variant("planar-mirror", tmp_path, add_pane, as_name="mirror-pane"),
+                                 tmp_path / "ra", readback=["reflection.mirror"])
+    without = render_reference("planar-mirror", tmp_path / "rb", readback=["reflection.mirror"])
+    names = [n.name for n in with_pane.plan.frames[0].passes]
+    assert {"reflect.mirror.transparent", "reflect.mirror.transparent_flatten"} <= set(names)
+    assert names.index("reflect.mirror.transparent") < names.index("shade")
+    for f in range(with_pane.scene.frames):
+        a = with_pane.readbacks[f]["reflection.mirror"][..., :3].astype(int)
+        b = without.readbacks[f]["reflection.mirror"][..., :3].astype(int)
+        streak = (a[..., 1] == 255) & (b[..., 1] < 255) & (a[..., 0] == b[..., 0]) & (a[..., 2] == b[..., 2])
+        assert streak.sum() > 50, f"frame {f}: no streaks of the pane in the reflection"

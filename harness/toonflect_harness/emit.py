@@ -197,11 +197,14 @@ class EmitContext:
         return key
 
     def pipeline(self, tech: str, variant: str, program: str, targets: list[dict], mirrored: bool,
-                 blend: dict | None = None, depth: bool = True, depth_write: bool = True) -> str:
+                 blend: dict | None = None, depth: bool = True, depth_write: bool = True,
+                 two_sided: bool = False) -> str:
         """A pipeline of `program`; `depth` False: no depth attachment; `depth_write` False: the
-        depth test stays on (less) and nothing is written (what draws over the opaque scene)."""
+        depth test stays on (less) and nothing is written (what draws over the opaque scene);
+        `two_sided`: no face culling (else back faces of meshes are culled)."""
         prog = self.manifest.program(tech, program)
-        name = f"{tech}.{variant}.{program}{'.mirrored' if mirrored else ''}.{'+'.join(t['format'] for t in targets)}"
+        name = (f"{tech}.{variant}.{program}{'.mirrored' if mirrored else ''}{'.two-sided' if two_sided else ''}"
+                f".{'+'.join(t['format'] for t in targets)}")
         P = self.script["pipelines"]
         if name in P:
             return name
@@ -214,7 +217,7 @@ class EmitContext:
                                                      "offset": VERTEX_ATTRS[i["location"]]} for i in inputs]}
         P[name] = {
             "vertex": vkey, "fragment": fkey, "vertex_layout": layout, "topology": "triangle-list",
-            "cull": "back" if layout else "none", "front_face": "cw" if mirrored else "ccw",
+            "cull": "back" if layout and not two_sided else "none", "front_face": "cw" if mirrored else "ccw",
             "depth": {"format": "depth32float", "test": "less", "write": depth_write} if depth else None,
             "color": [dict(t, blend=(blend if i == 0 else None), write_mask="rgba") for i, t in enumerate(targets)],
         }

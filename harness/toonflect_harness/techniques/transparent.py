@@ -17,7 +17,8 @@ outlines, which belong to the opaque scene), one pass for all the glass of a vie
   Black texels leave the frame untouched; only the white streaks change it. The streaks move
   with the viewer as on a planar perfect mirror (type I): the same offset.
 
-Curved glass is drawn the same way (refraction is not considered). Skipped (lossless): the
+Curved glass is drawn the same way (refraction is not considered). A pane (a `plane` mesh) is
+seen from both sides (no face culling); a closed mesh shows its front faces, one layer. Skipped (lossless): the
 flatten pass when no drawn object's screen rectangle meets the glass's, the highlight pass of
 a glass whose highlight is off (with neither, the glass draws nothing at all). With --no-skip
 they run: a highlight-off glass then draws a black highlight, which MAX leaves invisible.
@@ -120,7 +121,7 @@ class Transparent(Technique):
             for o, p in flat:
                 st = ec.manifest.stage(self.name, "default", "transparent_flatten.frag")
                 pl = ec.pipeline(self.name, "default", "flatten", [{"format": "rgba8unorm"}], view.mirrored,
-                                 depth=False)
+                                 depth=False, two_sided=o.mesh.kind == "plane")
                 tex = ec.target_texture(depth, "depth32float", view.size, sampled=True)
                 draws.append(ec.mesh_draw(o, pl, bindings(ec, o, p, st, "transparent_flatten.vert", fi, [
                     {"set": 1, "binding": 2, "kind": "texture", "resource": tex}])))
@@ -132,7 +133,7 @@ class Transparent(Technique):
             for o, p in shine:
                 st = ec.manifest.stage(self.name, "default", "transparent_highlight.frag")
                 pl = ec.pipeline(self.name, "default", "highlight", [{"format": "rgba8unorm"}], view.mirrored,
-                                 blend=MAX_BLEND, depth_write=False)
+                                 blend=MAX_BLEND, depth_write=False, two_sided=o.mesh.kind == "plane")
                 if p["streaks"] is not None:
                     tex = ec.static_texture(f"tex.{p['streaks']}", lambda p=p: textures.load(ctx.scene.textures[p["streaks"]]))
                 else:
