@@ -1,19 +1,27 @@
 #!/usr/bin/env python3
-"""Reflection benchmark: run time against error of the reflection texture's resolution.
+"""Reflection benchmark: run time against error of the reflection (and transmission) texture's resolution.
 
-For each reflecting scene (planar-mirror, curved-reflectors, water) the reflectors'
+For each reflecting scene (planar-mirror, curved-reflectors, water, reflectors) the reflectors'
 `reflection_scale` is swept over 1, 1/2 and 1/4 of the frame size (set on every object whose
 technique has the param, in an edited copy of the scene TOML; the scene keeps its name), and
-for scenes with curved mirrors `fov_deg` over 90, 120 and 150 at scale 1. Every configuration
-is rendered N times (default 5) on vulkan-spirv and gles-glsl310es, interleaved, each run
-starting at another configuration, so that a slow spell of the shared machine falls on all
-configurations alike. Per execution the frame time is the mean over the frames after the
-first (frame 0 includes the JIT warm-up): "GPU" the sum of the per-pass timestamp-query times,
-"frame" the wall time of the frame; min / median / max over executions. Error: each frame of vulkan-spirv against the same frame of the reference
-configuration (scale 1, the scene's own fov), NVIDIA FLIP mean (compare.py, as verify uses
-it) and the share of pixels that differ at all; the max (and mean) over frames. Each row says
-whether it is the scene's default (what the scene file uses) and whether it is on the Pareto
-front of (median GPU ms, max FLIP) within its scene's sweep.
+for scenes with curved mirrors `fov_deg` over 90, 120 and 150 at scale 1. A scene with a type V
+surface (technique with a `transmission_scale` param: reflect_transmit, whose second offscreen
+image is the scene behind the surface) sweeps that image too: the reflection-scale rows
+("scale s") keep transmission 1; "transmission s" rows set transmission_scale s with reflection
+1; "both s" rows set both to s (s over the same scales but 1); the fov rows keep transmission 1.
+The table's transmission column says "—" for scenes without a type V surface. Every
+configuration is rendered N times (default 5) on vulkan-spirv and gles-glsl310es, interleaved,
+each run starting at another configuration, so that a slow spell of the shared machine falls on
+all configurations alike (configurations that plan the same render are one row, their labels
+joined by "="). Per execution the frame time is the mean over the frames after the first
+(frame 0 includes the JIT warm-up): "GPU" the sum of the per-pass timestamp-query times, of it
+the `reflect.*` passes ("reflection passes") and the `behind.*` passes ("transmission
+passes"), "frame" the wall time of the frame; min / median / max over executions. Error: each
+frame of vulkan-spirv against the same frame of the reference configuration (scale 1, the
+scene's own fov, transmission 1), NVIDIA FLIP mean (compare.py, as verify uses it) and the
+share of pixels that differ at all; the max (and mean) over frames. Each row says whether it
+is the scene's default (what the scene file uses) and whether it is on the Pareto front of
+(median GPU ms, max FLIP) within its scene's sweep.
 
 Writes docs/figures/reflection.md (table, date, machine, tool versions, command) and
 docs/figures/reflection.png (time against FLIP per scene; needs matplotlib).
@@ -23,19 +31,15 @@ docs/figures/reflection.png (time against FLIP per scene; needs matplotlib).
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
-import math
-import re
 import sys
 import tempfile
-import tomllib
-from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
 
-from _common import ROOT, command_line, machine, spread, tool_versions   # noqa: E402  (sets sys.path)
+from _common import (ROOT, figure_header, figure_meta, frac, scene_variant_text,   # noqa: E402,F401  (sets sys.path;
+                     spread, toml_dumps)                                              # toml_dumps: for the tests)
 
 from toonflect.cache import Cache                       # noqa: E402
 from toonflect.paths import TARGETS, cache_dir          # noqa: E402
@@ -43,7 +47,7 @@ from toonflect_harness import compare, planner, runtimes, techniques   # noqa: E
 from toonflect_harness.scene import parse_scene         # noqa: E402
 from toonflect_harness.scenes import resolve_scene      # noqa: E402
 
-SCENES = ("planar-mirror", "curved-reflectors", "water")
+SCENES = ("planar-mirror", "curved-reflectors", "water", "reflectors")
 SCALES = (1.0, 0.5, 0.25)
 FOVS = (90.0, 120.0, 150.0)
 RUNTIMES = ("vulkan-spirv", "gles-glsl310es")
@@ -56,76 +60,40 @@ def _techniques_with(param: str) -> set[str]:
 
 
 # ------------------------------------------------------------------------ scene variants
-def _toml_key(k: str) -> str:
-    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else json.dumps(k)
+def variant_text(scene_path: Path, scale: float | None = None, fov: float | None = None,
+                 tscale: float | None = None) -> str:
+    """The scene's TOML with `reflection_scale = scale` on every reflector, `fov_deg = fov` on
+    every object whose technique has it and `transmission_scale = tscale` on every type V
+    surface (None: as the file has it)."""
+    sets = [(p, v, _techniques_with(p)) for p, v in
+            (("reflection_scale", scale), ("fov_deg", fov), ("transmission_scale", tscale)) if v is not None]
+
+    def edit(data):
+        for o in data.get("objects", []):
+            for param, value, techs in sets:
+                if o.get("technique") in techs:
+                    o.setdefault("params", {})[param] = float(value)
+    return scene_variant_text(scene_path, edit)
 
 
-def _toml_value(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf") if math.isinf(v) else repr(v)
-    if isinstance(v, str):
-        return json.dumps(v).replace("\x7f", "\\u007f")     # JSON's escapes are TOML's
-    if isinstance(v, list):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{" + ", ".join(f"{_toml_key(k)} = {_toml_value(x)}" for k, x in v.items()) + "}"
-    raise TypeError(f"cannot write {type(v).__name__} as TOML")
 
-
-def toml_dumps(data: dict) -> str:
-    """TOML text for what tomllib reads (no dates): tables as [headers], lists of tables as
-    [[headers]], tables inside those inline."""
-    lines: list[str] = []
-
-    def is_aot(v):
-        return isinstance(v, list) and v and all(isinstance(x, dict) for x in v)
-
-    def table(d: dict, path: list[str]):
-        plain = {k: v for k, v in d.items() if not isinstance(v, dict) and not is_aot(v)}
-        if path and (plain or not d):
-            lines.append(f"\n[{'.'.join(map(_toml_key, path))}]")
-        lines.extend(f"{_toml_key(k)} = {_toml_value(v)}" for k, v in plain.items())
-        for k, v in d.items():
-            if isinstance(v, dict):
-                table(v, path + [k])
-        for k, v in d.items():
-            if is_aot(v):
-                for item in v:
-                    lines.append(f"\n[[{'.'.join(map(_toml_key, path + [k]))}]]")
-                    lines.extend(f"{_toml_key(ik)} = {_toml_value(iv)}" for ik, iv in item.items())
-
-    table(data, [])
-    return "\n".join(lines).lstrip("\n") + "\n"
-
-
-def variant_text(scene_path: Path, scale: float | None = None, fov: float | None = None) -> str:
-    """The scene's TOML with `reflection_scale = scale` on every reflector and `fov_deg = fov`
-    on every object whose technique has it (None: as the file has it)."""
-    data = tomllib.loads(Path(scene_path).read_text())
-    scaled, widened = _techniques_with("reflection_scale"), _techniques_with("fov_deg")
-    for o in data.get("objects", []):
-        if scale is not None and o.get("technique") in scaled:
-            o.setdefault("params", {})["reflection_scale"] = float(scale)
-        if fov is not None and o.get("technique") in widened:
-            o.setdefault("params", {})["fov_deg"] = float(fov)
-    return toml_dumps(data)
-
-
-def _frac(x: float) -> str:
-    f = Fraction(x).limit_denominator(64)
-    return str(f.numerator) if f.denominator == 1 else f"{f.numerator}/{f.denominator}"
+def has_type_v(scene) -> bool:
+    return any(o.technique in _techniques_with("transmission_scale") for o in scene.objects)
 
 
 def configurations(scene, scales=SCALES, fovs=FOVS) -> list[dict]:
-    """[{"label", "scale", "fov"}]: the scale sweep with the scene's fov, then (if the scene has
-    an object with a fov_deg param) the fov sweep at scale 1."""
-    out = [{"label": f"scale {_frac(s)}", "scale": float(s), "fov": None} for s in scales]
+    """[{"label", "scale", "fov", "tscale"}]: the reflection scale sweep with the scene's fov
+    (and, with a type V surface, transmission scale 1); with a type V surface the transmission
+    scale sweep at reflection scale 1 ("transmission s") and both at once ("both s"); then
+    (if the scene has an object with a fov_deg param) the fov sweep at scale 1."""
+    typev = has_type_v(scene)
+    t1 = 1.0 if typev else None
+    out = [{"label": f"scale {frac(s)}", "scale": float(s), "fov": None, "tscale": t1} for s in scales]
+    if typev:
+        out += [{"label": f"transmission {frac(s)}", "scale": 1.0, "fov": None, "tscale": float(s)} for s in scales if s != 1]
+        out += [{"label": f"both {frac(s)}", "scale": float(s), "fov": None, "tscale": float(s)} for s in scales if s != 1]
     if any(o.technique in _techniques_with("fov_deg") for o in scene.objects):
-        out += [{"label": f"fov {f:g}, scale 1", "scale": 1.0, "fov": float(f)} for f in fovs]
+        out += [{"label": f"fov {f:g}, scale 1", "scale": 1.0, "fov": float(f), "tscale": t1} for f in fovs]
     return out
 
 
@@ -135,10 +103,11 @@ def _frame_sample(frames: list[dict]) -> dict:
     fs = frames[1:] or frames
     gpu = [sum(p["gpu_ms"] for p in f["passes"] if p["gpu_ms"] is not None)
            if any(p["gpu_ms"] is not None for p in f["passes"]) else None for f in fs]
-    refl = [sum(p["gpu_ms"] or 0.0 for p in f["passes"] if p["name"].startswith("reflect.")) for f in fs]
+    part = lambda prefix: [sum(p["gpu_ms"] or 0.0 for p in f["passes"] if p["name"].startswith(prefix)) for f in fs]
     mean = lambda xs: float(np.mean(xs)) if xs and None not in xs else None
     return {"gpu_ms": mean(gpu), "frame_ms": mean([f["frame_ms"] for f in fs]),
-            "reflect_gpu_ms": mean(refl) if gpu[0] is not None else None}
+            "reflect_gpu_ms": mean(part("reflect.")) if gpu[0] is not None else None,
+            "transmit_gpu_ms": mean(part("behind.")) if gpu[0] is not None else None}
 
 
 def sweep_scene(scene_name: str, runs: int, tmp: Path, scales=SCALES, fovs=FOVS,
@@ -158,7 +127,7 @@ def sweep_scene(scene_name: str, runs: int, tmp: Path, scales=SCALES, fovs=FOVS,
         raise SystemExit(f"{TIMED} is needed for the error and GPU times and is not in / not available among {runtime_names}")
     configs = []
     for c in configurations(base, scales, fovs):
-        scene = parse_scene(variant_text(base.path, c["scale"], c["fov"]), base.path)
+        scene = parse_scene(variant_text(base.path, c["scale"], c["fov"], c["tscale"]), base.path)
         params = planner.check_params(scene)
         same = next((x for x in configs if x["_params"] == params), None)
         if same is not None:                  # the same render under another name
@@ -166,18 +135,21 @@ def sweep_scene(scene_name: str, runs: int, tmp: Path, scales=SCALES, fovs=FOVS,
             continue
         configs.append(dict(c, _scene=scene, _params=params, default=params == base_params))
     if not any(c["default"] for c in configs):
-        configs.append({"label": "as the scene has it", "scale": None, "fov": None, "_scene": base,
+        configs.append({"label": "as the scene has it", "scale": None, "fov": None, "tscale": None, "_scene": base,
                         "_params": base_params, "default": True})
-    ref = next((c for c in configs if c["scale"] == 1.0 and c["fov"] is None), None)
+    ref = next((c for c in configs if c["scale"] == 1.0 and c["fov"] is None and c["tscale"] in (None, 1.0)), None)
     if ref is None:
-        raise SystemExit(f"{scene_name}: the sweep has no reference configuration (scale 1 with the scene's fov)")
+        raise SystemExit(f"{scene_name}: the sweep has no reference configuration (scale 1 with the scene's fov"
+                         f"{', transmission 1' if has_type_v(base) else ''})")
     cache = Cache(cache_dir())
     manifest = planner.Manifest(TARGETS)
     for i, c in enumerate(configs):
         plan = planner.decide(c["_scene"])
         c["reference"] = c is ref
-        c["reflection_sizes"] = sorted({f"{v.size[0]}x{v.size[1]}" for fp in plan.frames for v in fp.views.values()
-                                        if v.name != "main"}, key=lambda s: -int(s.split("x")[0]))
+        sizes = lambda keep: sorted({f"{v.size[0]}x{v.size[1]}" for fp in plan.frames for v in fp.views.values()
+                                     if v.name != "main" and keep(v)}, key=lambda s: -int(s.split("x")[0]))
+        c["reflection_sizes"] = sizes(lambda v: not v.color.startswith("transmission."))
+        c["transmission_sizes"] = sizes(lambda v: v.color.startswith("transmission."))
         em = planner.emit(plan, manifest)
         sdir = planner.write(em, tmp / scene_name / f"c{i}" / "_script")
         c["_prepared"] = {rt.name: runtimes.prepare(rt, em.script, sdir, tmp / scene_name / f"c{i}" / rt.name, None, cache)
@@ -204,7 +176,7 @@ def sweep_scene(scene_name: str, runs: int, tmp: Path, scales=SCALES, fovs=FOVS,
         c["pixels_differing"] = {"max": max(offs), "mean": float(np.mean(offs)), "per_frame": offs}
         c["same_image_as_" + TIMED] = {rt: all(np.array_equal(a, b) for a, b in zip(imgs, c["_images"][TIMED]))
                                        for rt, imgs in c["_images"].items() if rt != TIMED}
-        c["timings"] = {rt: {k: spread([s[k] for s in ss]) for k in ("gpu_ms", "frame_ms", "reflect_gpu_ms")}
+        c["timings"] = {rt: {k: spread([s[k] for s in ss]) for k in ("gpu_ms", "frame_ms", "reflect_gpu_ms", "transmit_gpu_ms")}
                         for rt, ss in c["_samples"].items()}
         devices.update(c.get("_devices", {}))
     mark_pareto(configs)
@@ -214,6 +186,7 @@ def sweep_scene(scene_name: str, runs: int, tmp: Path, scales=SCALES, fovs=FOVS,
     widened = _techniques_with("fov_deg")
     fov_in_file = {o.name: base_params[o.name]["fov_deg"] for o in base.objects if o.technique in widened}
     return {"scene": base.name, "size": list(base.size), "frames": base.frames, "runs": runs, "fov_in_file": fov_in_file,
+            "type_v": [o.name for o in base.objects if o.technique in _techniques_with("transmission_scale")],
             "runtimes": [rt.name for rt in rts], "devices": devices, "configs": configs}
 
 
@@ -238,10 +211,19 @@ def _ms(s: dict | None) -> str:
     return "-" if s is None else f"{s['median']:.1f} ({s['min']:.1f}-{s['max']:.1f})"
 
 
+def _tscale(res: dict, c: dict) -> str:
+    """The transmission scale cell: "—" without a type V surface, else scale (texture size)."""
+    if not res.get("type_v"):
+        return "—"
+    scale = "as the file has it" if c["tscale"] is None else frac(c["tscale"])
+    return f"{scale} ({', '.join(c['transmission_sizes'])})"
+
+
 def table_rows(results: list[dict]) -> list[str]:
     gles = [rt for rt in RUNTIMES if rt != TIMED]
-    head = ["scene", "configuration", "reflection texture", f"GPU ms ({TIMED})", f"frame ms ({TIMED})",
-            *[f"frame ms ({rt})" for rt in gles], "reflection passes GPU ms",
+    head = ["scene", "configuration", "reflection texture", "transmission scale (texture)",
+            f"GPU ms ({TIMED})", f"frame ms ({TIMED})",
+            *[f"frame ms ({rt})" for rt in gles], "reflection passes GPU ms", "transmission passes GPU ms",
             "FLIP mean: max (mean)", "pixels differing: max (mean)",
             *[f"{rt} = {TIMED}" for rt in gles], "Pareto front"]
     rows = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
@@ -250,12 +232,13 @@ def table_rows(results: list[dict]) -> list[str]:
             t = c["timings"]
             tags = [t for t, on in (("default", c["default"]), ("reference", c["reference"])) if on]
             label = c["label"] + (f" ({', '.join(tags)})" if tags else "")
-            refl = t[TIMED]["reflect_gpu_ms"]
+            refl, trans = t[TIMED]["reflect_gpu_ms"], t[TIMED].get("transmit_gpu_ms")
             same = c["same_image_as_" + TIMED]
             cells = [res["scene"], f"**{label}**" if c["default"] else label, ", ".join(c["reflection_sizes"]),
-                     _ms(t[TIMED]["gpu_ms"]), _ms(t[TIMED]["frame_ms"]),
+                     _tscale(res, c), _ms(t[TIMED]["gpu_ms"]), _ms(t[TIMED]["frame_ms"]),
                      *[_ms(t[rt]["frame_ms"]) if rt in t else "-" for rt in gles],
                      "-" if refl is None else f"{refl['median']:.1f}",
+                     "—" if not res.get("type_v") else "-" if trans is None else f"{trans['median']:.1f}",
                      f"{c['flip_mean']['max']:.4f} ({c['flip_mean']['mean']:.4f})",
                      f"{100 * c['pixels_differing']['max']:.2f}% ({100 * c['pixels_differing']['mean']:.2f}%)",
                      *[("yes" if same[rt] else "NO") if rt in same else "-" for rt in gles],
@@ -267,23 +250,23 @@ def table_rows(results: list[dict]) -> list[str]:
 def write_markdown(results: list[dict], path: Path, meta: dict, plot_name: str | None = "reflection.png") -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    m = meta["machine"]
     runs = results[0]["runs"] if results else 0
     lines = [
-        "# Reflection resolution: run time against error",
-        "",
-        f"Generated by `bench/bench_reflect.py`; do not edit, rerun it. Date: {meta['date']}.",
-        f"Command: `{meta['command']}`.",
-        f"Machine: {m['cores']} cores, {m['cpu']} (shared: the numbers are noisy, hence min / median / max).",
-        "Tools: " + "; ".join(f"{k} {v}" for k, v in meta["versions"].items()) + ".",
-        "",
+        *figure_header("Reflection resolution: run time against error", "bench/bench_reflect.py", meta,
+                       " (shared: the numbers are noisy, hence min / median / max)"),
         f"Each configuration sets `reflection_scale` on every reflector of the scene (and, for curved "
-        f"mirrors, `fov_deg` on every one); the scene's own file is the **default**. {runs} execution(s) per "
+        f"mirrors, `fov_deg` on every one); the scene's own file is the **default**. On a type V surface "
+        f"(reflection and transmission blended, `reflect_transmit`) `reflection_scale` sizes its reflection "
+        f"image and `transmission_scale` its transmission image (the scene behind it): the \"scale s\" rows "
+        f"keep the transmission at 1, the \"transmission s\" rows keep the reflection at 1, the \"both s\" "
+        f"rows set both to s; \"—\" in the transmission column: the scene has no type V surface. "
+        f"{runs} execution(s) per "
         f"configuration and runtime, interleaved (each run starting at the next configuration); per execution the mean over the frames after the first; "
         f"times are median (min-max) over executions, ms. \"GPU\" is the sum of the per-pass timestamp "
-        f"queries on {TIMED} (lavapipe); \"reflection passes\" the part of it spent in the `reflect.*` passes. "
+        f"queries on {TIMED} (lavapipe); \"reflection passes\" the part of it spent in the `reflect.*` passes, "
+        f"\"transmission passes\" the part in the `behind.*` passes (the type V surface's transmission view). "
         f"Error: every frame of {TIMED} against the same frame of the reference (scale 1, the scene's own "
-        f"fov): NVIDIA FLIP mean (harness compare.py) and the share of pixels with any channel differing, "
+        f"fov, transmission 1): NVIDIA FLIP mean (harness compare.py) and the share of pixels with any channel differing, "
         f"max over the frames (mean in brackets). Pareto front: within a scene, no other configuration has "
         f"both lower-or-equal median GPU ms and lower-or-equal max FLIP, one strictly.",
         "",
@@ -292,46 +275,70 @@ def write_markdown(results: list[dict], path: Path, meta: dict, plot_name: str |
     ]
     for res in results:
         if res.get("fov_in_file"):
-            lines += [f"{res['scene']}: the scale rows keep each curved mirror's `fov_deg` as the file has it ("
+            lines += [f"{res['scene']}: the scale and transmission rows keep each curved mirror's `fov_deg` as the file has it ("
                       + ", ".join(f"{k} {v:g}" for k, v in res["fov_in_file"].items())
                       + "); the fov rows set it on all of them.", ""]
+        if res.get("type_v"):
+            lines += [f"{res['scene']}: type V surface(s) {', '.join(res['type_v'])}; the \"scale s\" rows set "
+                      f"`reflection_scale` on every reflector, its own reflection image included.", ""]
     if plot_name:
         lines += [f"![median GPU ms against max FLIP per scene, default marked]({plot_name})", ""]
     path.write_text("\n".join(lines))
     return path
 
 
+MARKERS = {"reflection": "o", "transmission": "s", "both": "D"}
+
+
+def _kind(c: dict) -> str:
+    """Which texture a configuration scales: "reflection" (and fov rows), "transmission" or "both"."""
+    if c["tscale"] is None or c["tscale"] == 1.0:
+        return "reflection"
+    return "transmission" if c["scale"] == 1.0 else "both"
+
+
 def plot(results: list[dict], path: Path) -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(results), figsize=(5.2 * len(results), 4.4), squeeze=False)
-    for ax, res in zip(axes[0], results):
+    ncols = 2 if len(results) > 2 else len(results)
+    nrows = -(-len(results) // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(6.4 * ncols, 4.6 * nrows), squeeze=False)
+    for ax in axes.flat[len(results):]:
+        ax.set_visible(False)
+    for ax, res in zip(axes.flat, results):
         cs = res["configs"]
         for c in cs:
             s = c["timings"][TIMED]["gpu_ms"] or c["timings"][TIMED]["frame_ms"]
             x, y = s["median"], c["flip_mean"]["max"]
             ax.errorbar([x], [y], xerr=[[x - s["min"]], [s["max"] - x]], fmt="none", ecolor="0.6", capsize=3, lw=1)
-            ax.plot([x], [y], marker="*" if c["default"] else "o", ms=15 if c["default"] else 7,
+            kind = _kind(c)
+            ax.plot([x], [y], marker="*" if c["default"] else MARKERS[kind], ms=15 if c["default"] else 7,
                     color="tab:red" if c["default"] else ("tab:blue" if c["pareto"] else "0.5"),
                     mec="tab:blue" if c["pareto"] else "0.5", mew=1.5, zorder=3)
-            ax.annotate(c["label"], (x, y), textcoords="offset points", xytext=(8, -12) if c["default"] else (6, 5),
-                        fontsize=7.5)
+            ax.annotate(c["label"], (x, y), textcoords="offset points", fontsize=7.5,      # type V rows: other corners
+                        xytext=(8, -12) if c["default"] or kind == "both" else (-6, 5) if kind == "transmission" else (6, 5),
+                        ha="right" if kind == "transmission" and not c["default"] else "left")
         front = sorted((c for c in cs if c["pareto"]), key=time_of)
         ax.step([time_of(c) for c in front], [c["flip_mean"]["max"] for c in front], where="post",
                 color="tab:blue", lw=1, alpha=0.6)
-        ax.set_title(f"{res['scene']} ({res['size'][0]}x{res['size'][1]}, {res['frames']} frames)", fontsize=10)
+        tv = f"; type V: {', '.join(res['type_v'])}" if res.get("type_v") else ""
+        ax.set_title(f"{res['scene']} ({res['size'][0]}x{res['size'][1]}, {res['frames']} frames{tv})", fontsize=10)
         ax.set_xlabel(f"frame GPU ms, {TIMED} (median, min-max)")
         ax.set_ylabel("FLIP mean, max over frames")
         ax.grid(alpha=0.3)
         ax.margins(x=0.25, y=0.15)
     from matplotlib.lines import Line2D
-    fig.legend(handles=[Line2D([], [], marker="*", ls="", color="tab:red", ms=12, label="default (the scene file)"),
-                        Line2D([], [], marker="o", ls="", color="tab:blue", label="on the Pareto front (blue edge)"),
-                        Line2D([], [], marker="o", ls="", color="0.5", label="dominated")],
-               loc="lower center", ncol=3, fontsize=8, frameon=False)
-    fig.suptitle("Reflection resolution: run time against error", fontsize=11)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    handles = [Line2D([], [], marker="*", ls="", color="tab:red", ms=12, label="default (the scene file)"),
+               Line2D([], [], marker="o", ls="", color="tab:blue", label="on the Pareto front (blue edge)"),
+               Line2D([], [], marker="o", ls="", color="0.5", label="dominated")]
+    if any(r.get("type_v") for r in results):
+        handles += [Line2D([], [], marker=MARKERS[k], ls="", color="w", mec="k", label=text)
+                    for k, text in (("transmission", "type V: transmission scale swept"),
+                                    ("both", "type V: reflection and transmission scale"))]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle("Reflection (and type V transmission) resolution: run time against error", fontsize=11)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110, metadata={"Software": None})
     plt.close(fig)
@@ -353,8 +360,7 @@ def main():
     devices = {}
     for r in results:
         devices.update(r["devices"])
-    meta = {"date": datetime.date.today().isoformat(), "command": command_line(), "machine": machine(),
-            "versions": tool_versions(devices)}
+    meta = figure_meta(devices)
     try:
         png = plot(results, a.out / "reflection.png")
     except ImportError as e:
