@@ -243,8 +243,8 @@ def test_random_cameras_stay_bit_exact_on_every_runtime(scene, tmp_path):
 def test_a_gltf_asset_renders_the_same_everywhere(tmp_path):
     """A team's own glTF mesh in a scene: loaded, drawn with outlines, bit-exact across runtimes."""
     src = (ROOT / "harness" / "scenes" / "toon-basics.toml").read_text()
-    gltf = (ROOT / "tests" / "fixtures" / "gltf" / "tetrahedron.gltf").as_posix()
-    src = src.replace('mesh = {kind = "box", size = [1.0, 1.0, 1.0]}', f'mesh = {{kind = "gltf", path = "{gltf}"}}')
+    shutil.copy(ROOT / "tests" / "fixtures" / "gltf" / "tetrahedron.gltf", tmp_path)   # inside the scene's folder
+    src = src.replace('mesh = {kind = "box", size = [1.0, 1.0, 1.0]}', 'mesh = {kind = "gltf", path = "tetrahedron.gltf"}')
     assert "gltf" in src
     (tmp_path / "g.toml").write_text(src.replace('name = "toon-basics"', 'name = "gltf-scene"'))
     run = render.render_scene(str(tmp_path / "g.toml"), ["vulkan-spirv", "gles-glsl300es", "wgpu-wgsl"], tmp_path / "o",

@@ -104,7 +104,8 @@ def test_schema_mesh_defaults_match_mesh_functions():
     assert tuple(kinds) == meshes.KINDS
     for kind, fn in funcs.items():
         props = schema()["$defs"][f"mesh_{kind}"]["properties"]
-        sig = inspect.signature(fn).parameters
+        sig = {n: p for n, p in inspect.signature(fn).parameters.items()
+               if not (kind == "gltf" and n == "root")}       # root: the scene's folder, not a field
         assert set(props) - {"kind"} == set(sig), kind
         for name, p in sig.items():
             if "default" in props[name]:
@@ -202,7 +203,7 @@ ERROR_CASES = {
                                     [": objects[0].keys[0]: a key needs at least one of translate, rotate_deg, "
                                      "scale besides frame"]),
     "negative fov": (lambda d: d["camera"].update(fov_y_deg=-1),
-                     [": camera.fov_y_deg: -1 is less than or equal to the minimum of 0"]),
+                     [": camera.fov_y_deg: -1 is less than the minimum of 0.01"]),
     # checks beyond the schema
     "missing image file": (lambda d: d["textures"].update(pic={"image": "assets/nope.png"}),
                            None),

@@ -30,7 +30,9 @@ def _scenes(specs) -> list[str]:
 
 
 def _scene_errors(fn):
-    """SceneError / PlanError / ExecutorError become one-line usage errors."""
+    """SceneError / PlanError become usage errors (a line per problem, exit 2); an OSError (an
+    output folder that cannot be made or written, a full disk) one line naming the path and
+    the system's reason, exit 2."""
     import functools
 
     @functools.wraps(fn)
@@ -40,6 +42,9 @@ def _scene_errors(fn):
             return fn(*a, **k)
         except SceneError as e:
             raise UsageError(str(e)) from None
+        except OSError as e:
+            where = e.filename if e.filename is not None else ""
+            raise UsageError(f"{where}: {e.strerror or e}" if where else f"{e.strerror or e}") from None
     return wrapper
 
 

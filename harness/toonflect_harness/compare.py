@@ -64,17 +64,19 @@ def read_png(path: Path) -> np.ndarray:
 
 
 def write_png(path: Path, img: np.ndarray) -> None:
-    """Atomic PNG write through OpenImageIO (temp file + rename)."""
+    """Atomic PNG write through OpenImageIO: a temporary file beside `path` with a name no
+    other writer uses (pid and random bits), created with mode 0666 less the umask (as any new
+    file; mkstemp's 0600 is not), renamed over `path` when complete."""
     import os
-    import tempfile
+    import secrets
     import OpenImageIO as oiio
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     if img.dtype != np.uint8:
         img = np.clip(img * 255.0 + 0.5, 0, 255).astype(np.uint8)
     h, w, c = img.shape
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
-    os.close(fd)
+    tmp = str(path.parent / f".{path.stem}.{os.getpid()}.{secrets.token_hex(4)}.png")
+    os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
     try:
         out = oiio.ImageOutput.create(tmp)
         if out is None:

@@ -20,11 +20,15 @@ Shapes (all centred on the origin):
   torus(radius, tube, segments, sides)  around the y axis; radius to the tube's centre
   cylinder(radius, height, segments, caps)  axis y, from -height/2 to +height/2
 
-``load_gltf(path, mesh)`` reads one mesh of a .gltf (embedded data-URI or external buffers)
-or .glb file: all its primitives (mode TRIANGLES only) merged into one Mesh. Node transforms,
-materials, skins and morph targets are ignored: the mesh comes as stored in the file, which
-glTF defines as right-handed, y up, counter-clockwise front faces - the conventions above.
-Errors raise ``MeshError`` with a one-line message that names the file.
+``load_gltf(path, mesh, root=None)`` reads one mesh of a .gltf (embedded data-URI or external
+buffers) or .glb file: all its primitives (mode TRIANGLES only) merged into one Mesh. Node
+transforms, materials, skins and morph targets are ignored: the mesh comes as stored in the
+file, which glTF defines as right-handed, y up, counter-clockwise front faces - the
+conventions above. Every URI the file names (``buffers[].uri``, ``images[].uri``; images are
+not read) is a data: URI or a file that resolves, symlinks followed, inside ``root`` (default:
+the file's folder; a scene passes its own folder): nothing outside it is read. The values
+read (POSITION, NORMAL, TEXCOORD_0) must be finite, positions within +-``MAX_COORD``.
+Errors raise ``MeshError`` with a one-line message that names the file (and the field).
 """
 from __future__ import annotations
 
@@ -45,6 +49,8 @@ VERTEX_LAYOUT = {"stride": STRIDE, "attributes": [
     {"location": 2, "format": "float32x2", "offset": 24}]}   # uv
 
 KINDS = ("plane", "box", "sphere", "torus", "cylinder", "gltf")
+MAX_COORD = 1e6          # largest |position component| a glTF may store (as the scene schema's)
+MAX_COUNT = 1 << 24      # most elements one glTF accessor may have
 
 
 class MeshError(ValueError):
@@ -293,9 +299,10 @@ _GLB_MAGIC, _CHUNK_JSON, _CHUNK_BIN = 0x46546C67, 0x4E4F534A, 0x004E4942
 class _Gltf:
     """One parsed glTF file: its JSON and buffers, and accessor reading with checks."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, root: Path | None = None):
         self.path = path
         self.where = str(path)
+        self.root = Path(root if root is not None else path.parent).resolve()
         try:
             raw = path.read_bytes()
         except OSError as e:
@@ -318,6 +325,23 @@ class _Gltf:
         if required:
             self.fail(f"requires extension(s) {', '.join(map(str, required))}, which this loader does not support")
         self.buffers = [self._buffer(i, b, glb_bin) for i, b in enumerate(self.list("buffers"))]
+        for i, im in enumerate(self.list("images")):      # not read, but never pointing outside
+            if isinstance(im, dict) and isinstance(im.get("uri"), str) and not im["uri"].startswith("data:"):
+                self.local(im["uri"], f"images[{i}].uri")
+
+    def local(self, uri: str, at: str) -> Path:
+        """The file a relative URI names, resolved; it must lie inside ``root``."""
+        try:
+            rel = urllib.parse.unquote(uri, errors="strict")
+            if "\0" in rel:
+                raise ValueError("the name contains a NUL character")
+            p = (self.path.parent / rel).resolve()
+        except (OSError, RuntimeError, ValueError) as e:      # RuntimeError: a symlink loop
+            self.fail(f"{at}: {uri!r} cannot be resolved: {getattr(e, 'strerror', None) or e}")
+        if not p.is_relative_to(self.root):
+            self.fail(f"{at}: {uri!r} resolves to {p}, outside the scene's folder {self.root} "
+                      "(only files inside it are read)")
+        return p
 
     def fail(self, msg: str):
         raise MeshError(f"{self.where}: {msg}")
@@ -360,6 +384,8 @@ class _Gltf:
     def _buffer(self, i: int, b: dict, glb_bin: bytes | None) -> bytes:
         uri = b.get("uri")
         length = b.get("byteLength")
+        if uri is not None and not isinstance(uri, str):
+            self.fail(f"buffers[{i}].uri: expected a string, got {uri!r}")
         if uri is None:
             if i != 0 or glb_bin is None:
                 self.fail(f"buffers[{i}] has no uri (only the first buffer of a .glb may omit it)")
@@ -373,7 +399,7 @@ class _Gltf:
             except ValueError as e:
                 self.fail(f"buffers[{i}]: bad base64 data URI: {e}")
         else:
-            p = self.path.parent / urllib.parse.unquote(uri)
+            p = self.local(uri, f"buffers[{i}].uri")
             try:
                 data = p.read_bytes()
             except OSError as e:
@@ -392,8 +418,10 @@ class _Gltf:
         if ctype not in components:
             names = " or ".join(_COMPONENTS[c][1] for c in components)
             self.fail(f"{ctx}: componentType {ctype!r} ({_COMPONENTS.get(ctype, ('', 'unknown'))[1]}), expected {names}")
-        if not isinstance(count, int) or count < 0:
+        if not isinstance(count, int) or isinstance(count, bool) or count < 0:
             self.fail(f"{ctx}: bad count {count!r}")
+        if count > MAX_COUNT:
+            self.fail(f"{ctx}: count {count} is more than this loader takes ({MAX_COUNT})")
         dtype, ncomp = np.dtype(_COMPONENTS[ctype][0]), _TYPES[atype]
         if "bufferView" in acc:
             out = self._view(acc["bufferView"], acc.get("byteOffset", 0), count, dtype, ncomp, ctx)
@@ -445,10 +473,11 @@ def _flat_normals(pos: np.ndarray) -> np.ndarray:
     return np.repeat(n, 3, axis=0)
 
 
-def load_gltf(path: str | Path, mesh: int | str = 0) -> Mesh:
-    """Mesh ``mesh`` (index, or name) of a .gltf / .glb file, all primitives merged."""
+def load_gltf(path: str | Path, mesh: int | str = 0, root: str | Path | None = None) -> Mesh:
+    """Mesh ``mesh`` (index, or name) of a .gltf / .glb file, all primitives merged; the files
+    it names must lie inside ``root`` (default: its folder)."""
     try:
-        return _load_gltf(Path(path), mesh)
+        return _load_gltf(Path(path), mesh, root)
     except MeshError:
         raise
     except (KeyError, TypeError, ValueError, AttributeError, IndexError, OverflowError) as e:
@@ -456,8 +485,20 @@ def load_gltf(path: str | Path, mesh: int | str = 0) -> Mesh:
         raise MeshError(f"{path}: malformed glTF: {type(e).__name__}: {e}") from None
 
 
-def _load_gltf(path: Path, mesh: int | str) -> Mesh:
-    g = _Gltf(path)
+def _finite(g: _Gltf, a: np.ndarray, ctx: str, bound: float | None = None) -> np.ndarray:
+    """``a`` when every value is finite (and within +-bound), else a MeshError naming it."""
+    bad = ~np.isfinite(a)
+    if bad.any():
+        i = int(np.argwhere(bad)[0][0])
+        g.fail(f"{ctx}: element {i} is {a[i].tolist()!r}; values must be finite")
+    if bound is not None and a.size and float(np.abs(a).max()) > bound:
+        i = int(np.argwhere(np.abs(a) > bound)[0][0])
+        g.fail(f"{ctx}: element {i} is {a[i].tolist()!r}; coordinates must lie within +-{bound:g}")
+    return a
+
+
+def _load_gltf(path: Path, mesh: int | str, root) -> Mesh:
+    g = _Gltf(path, root)
     meshes = g.list("meshes")
     if isinstance(mesh, str):
         names = [m.get("name") for m in meshes]
@@ -481,7 +522,7 @@ def _load_gltf(path: Path, mesh: int | str) -> Mesh:
         if "POSITION" not in attrs:
             g.fail(f"{ctx}: has no POSITION attribute")
         pos, _ = g.accessor(attrs["POSITION"], f"{ctx} POSITION", ("VEC3",), (5126,))
-        pos = pos.astype(np.float64)
+        pos = _finite(g, pos.astype(np.float64), f"{ctx} POSITION", MAX_COORD)
         nv = len(pos)
         if "indices" in prim:
             idx, _ = g.accessor(prim["indices"], f"{ctx} indices", ("SCALAR",), (5121, 5123, 5125))
@@ -498,14 +539,14 @@ def _load_gltf(path: Path, mesh: int | str) -> Mesh:
                 if not acc.get("normalized"):
                     g.fail(f"{ctx} TEXCOORD_0: integer texture coordinates must be normalized")
                 uv = uv.astype(np.float64) / float(np.iinfo(uv.dtype).max)
-            uv = uv.astype(np.float64)
+            uv = _finite(g, uv.astype(np.float64), f"{ctx} TEXCOORD_0")
             if len(uv) != nv:
                 g.fail(f"{ctx} TEXCOORD_0: {len(uv)} values for {nv} vertices")
         else:
             uv = np.zeros((nv, 2))
         if "NORMAL" in attrs:
             nrm, _ = g.accessor(attrs["NORMAL"], f"{ctx} NORMAL", ("VEC3",), (5126,))
-            nrm = nrm.astype(np.float64)
+            nrm = _finite(g, nrm.astype(np.float64), f"{ctx} NORMAL")
             if len(nrm) != nv:
                 g.fail(f"{ctx} NORMAL: {len(nrm)} values for {nv} vertices")
             length = np.linalg.norm(nrm, axis=1, keepdims=True)

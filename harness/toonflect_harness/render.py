@@ -12,11 +12,23 @@ golden folder has a different number of frames than the scene, a runtime did not
 reference runtime did not render (then nothing can be compared with it, whether or not it
 was asked for with --runtime), or validation reported anything. `--bless` writes the
 goldens instead (and removes golden frames the scene no longer has).
+
+Outputs: a run holds an exclusive lock on its output folder (`DIR/.toonflect.lock`, and
+`.report.lock` beside verify's report folder; fcntl.flock, so a killed run never leaves it
+held): two renders or verifies into one folder run one after the other, the second saying
+it waits. A runtime's frames are written into a temporary folder beside
+`DIR/<scene>/<runtime>/` and renamed over it, so that folder is either the old render or
+the whole new one. PNGs get the umask's mode, as any new file. An output folder that cannot
+be made or written is an `OSError` naming the path (the CLI: one line, exit 2).
 """
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import html
 import json
+import os
 import shutil
 import sys
 import time
@@ -58,7 +70,46 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
     if readback:
         for frame in emitted.script["frames"]:
             frame["readback"] = list(readback)
+    with out_lock(Path(out), log):
+        return _render(scene, plan, emitted, runtime_names, Path(out), validation=validation,
+                       pool=pool, log=log, device=device)
+
+
+def out_dir(d: Path) -> Path:
+    """Folder `d`, made with its parents; an OSError naming it when it cannot be."""
+    d = Path(d)
+    if d.exists() and not d.is_dir():
+        raise NotADirectoryError(errno.ENOTDIR, "exists and is not a folder", str(d))
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+@contextlib.contextmanager
+def out_lock(folder: Path, log=print, name: str = ".toonflect.lock"):
+    """An exclusive lock on output folder `folder` (made if missing) while the block runs: a
+    second holder waits (and `log`s that it does). The lock file stays; the lock goes with
+    the process, however it ends."""
+    folder = out_dir(folder)
+    path = folder / name
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            log(f"waiting for another toonflect run that writes into {display(folder)} (lock {display(path)})")
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        yield folder
+    finally:
+        os.close(fd)          # releases the lock
+
+
+def _render(scene, plan, emitted, runtime_names: list[str], out: Path, *, validation: bool, pool,
+            log, device) -> SceneRun:
+    """render_scene's part under the output lock: the script, then every runtime's frames."""
     sdir = Path(out) / scene.name
+    sdir.mkdir(parents=True, exist_ok=True)
+    for stale in sdir.glob(".*.tmp-*"):          # a killed run's half-written frames
+        shutil.rmtree(stale, ignore_errors=True)
     script_dir = planner.write(emitted, sdir / "_script")
     (sdir / "plan.json").write_text(json.dumps(emitted.summary, indent=1) + "\n")
     run = SceneRun(scene.name, emitted.summary, frames=len(emitted.script["frames"]), plan=plan, emitted=emitted)
@@ -81,12 +132,14 @@ def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool =
             run.errors[name] = str(e).splitlines()[0] if str(e) else type(e).__name__
             log(f"  {scene.name} / {name}: FAILED: {run.errors[name]}")
             continue
+        tmp = sdir / f".{name}.tmp-{os.getpid()}"
+        for i, img in enumerate(res.images):
+            cmp.write_png(tmp / f"{i:03d}.png", img)
+        timings = dict(res.timings, prepare_ms=(t1 - t0) * 1000.0, device=res.device)
+        (tmp / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
         if rdir.exists():
             shutil.rmtree(rdir)
-        for i, img in enumerate(res.images):
-            cmp.write_png(rdir / f"{i:03d}.png", img)
-        timings = dict(res.timings, prepare_ms=(t1 - t0) * 1000.0, device=res.device)
-        (rdir / "timings.json").write_text(json.dumps(timings, indent=1) + "\n")
+        os.replace(tmp, rdir)
         run.images[name] = res.images
         run.timings[name] = timings
         run.validation[name] = list(res.validation_messages)
@@ -109,6 +162,12 @@ class Check:
 def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = False, out: Path = BUILD / "render",
            report_dir: Path = BUILD / "report", golden_dir: Path = GOLDEN, skip: bool = True,
            validation: bool = False, log=print) -> tuple[bool, list[Check]]:
+    with out_lock(Path(report_dir).parent, log, name=f".{Path(report_dir).name}.lock"):
+        return _verify(scene_specs, runtime_names, bless=bless, out=out, report_dir=Path(report_dir),
+                       golden_dir=golden_dir, skip=skip, validation=validation, log=log)
+
+
+def _verify(scene_specs, runtime_names, *, bless, out, report_dir, golden_dir, skip, validation, log):
     th = cmp.load_thresholds(golden_dir / "thresholds.toml")
     checks: list[Check] = []
     runs: list[SceneRun] = []

@@ -7,6 +7,18 @@ message has one line per problem, each naming the file and the field:
 
     harness/scenes/x.toml: objects[2].mesh.kind: 'cube' is not one of ['plane', ...]
 
+Numbers: every number in the file (``params`` and texture generator params included) must be
+finite (TOML's ``nan`` and ``inf`` are refused by field); coordinates, angles and sizes have
+bounds in the schema (+-1e6 and the like) so that every matrix of every frame fits float32;
+vectors that are normalised (light directions, camera up) are at least ``MIN_LENGTH`` long;
+scale components stay at least ``MIN_SCALE`` away from 0 at every frame (the model matrix and
+its inverse stay finite); the horizontal field of view that ``fov_y_deg`` and the image's
+aspect ratio give stays below ``MAX_FOV_X_DEG`` (beyond it every object is a fraction of a
+pixel wide: a 16384 x 1 image at fov_y_deg = 45 sees 179.98 degrees across).
+Files: an image texture, a glTF mesh and the files a glTF names (``buffers[].uri``,
+``images[].uri``) must resolve, symlinks followed, inside the scene file's folder (data: URIs
+are fine), or the field is refused; nothing outside that folder is read.
+
     scene = load_scene("harness/scenes/toon-basics.toml")
     for f in range(scene.frames):
         view, proj = scene.view(f), scene.projection()
@@ -24,6 +36,8 @@ import bisect
 import copy
 import functools
 import json
+import math
+import os
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -38,6 +52,9 @@ import numpy as np
 from . import meshes, xform
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "docs" / "schemas" / "scene.schema.json"
+MIN_LENGTH = 1e-9        # shortest vector that is normalised (light direction, camera up)
+MIN_SCALE = 1e-6         # smallest |scale component| (the schema bounds it by 1e6 from above)
+MAX_FOV_X_DEG = 179.0    # largest horizontal field of view
 
 Vec3 = tuple[float, float, float]
 
@@ -133,6 +150,7 @@ class Texture:
     generate: str | None      # generator name, or None for an image file
     params: dict              # generator parameters ({} for images)
     image: Path | None        # absolute path of an existing file, or None
+    where: str = ""           # the scene file, for messages (textures.load)
 
 
 @dataclass(frozen=True)
@@ -140,12 +158,15 @@ class MeshSpec:
     """A mesh table with defaults filled in; hashable, so equal specs can share one mesh."""
     kind: str
     args: tuple[tuple[str, Any], ...]   # sorted (name, value); lists as tuples; gltf path absolute
+    root: Path | None = None            # gltf: the folder its buffers must resolve inside
 
     @property
     def kwargs(self) -> dict:
         return dict(self.args)
 
     def build(self) -> meshes.Mesh:
+        if self.kind == "gltf":
+            return meshes.load_gltf(**self.kwargs, root=self.root)
         return meshes.build(self.kind, **self.kwargs)
 
 
@@ -319,10 +340,27 @@ def parse_scene(text: str, path: str | Path) -> Scene:
         if m:
             raise SceneError(f"{where}:{m.group(1)}:{m.group(2)}: TOML syntax error: {msg[:m.start()]}") from None
         raise SceneError(f"{where}: TOML syntax error: {msg}") from None
-    errors = _schema_errors(data)
+    bad = [(field_path(parts), v) for parts, v in _nonfinite(data, ())]
+    errors = [f"{at}: {_toml_repr(v)} is not a finite number (nan and inf are not allowed in a scene)"
+              for at, v in bad]
+    # the schema would say "inf is greater than the maximum ..." about the same fields
+    errors += [e for e in _schema_errors(data) if not any(e.startswith((f"{at}:", f"{at}.", f"{at}["))
+                                                          for at, _ in bad)]
     if errors:
         raise SceneError("\n".join(f"{where}: {e}" for e in errors))
     return _build(data, Path(path), where)
+
+
+def _nonfinite(v, parts: tuple) -> Iterator[tuple[tuple, float]]:
+    """(path parts, value) of every NaN or infinite float in nested tables and arrays."""
+    if isinstance(v, float) and not math.isfinite(v):
+        yield parts, v
+    elif isinstance(v, dict):
+        for k, x in v.items():
+            yield from _nonfinite(x, parts + (k,))
+    elif isinstance(v, list):
+        for i, x in enumerate(v):
+            yield from _nonfinite(x, parts + (i,))
 
 
 @functools.lru_cache(maxsize=1)
@@ -390,9 +428,11 @@ def _toml_type(v) -> str:
 
 
 def _toml_repr(v) -> str:
-    """A value as TOML spells it (true, not True), tables as their keys."""
+    """A value as TOML spells it (true, not True; nan, inf), tables as their keys."""
     if isinstance(v, bool):
         return "true" if v else "false"
+    if isinstance(v, float) and not math.isfinite(v):
+        return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
     if isinstance(v, list):
         return "[" + ", ".join(_toml_repr(x) for x in v) + "]"
     if isinstance(v, dict):
@@ -492,6 +532,50 @@ def _increasing(keys: list[dict], at: str, errors: list[str]) -> bool:
     return ok
 
 
+def _too_short(v: Vec3, at: str) -> str | None:
+    """Why vector ``v`` cannot be normalised, or None."""
+    n = math.hypot(*v)
+    if n == 0.0:
+        return f"{at}: must not be the zero vector"
+    if n < MIN_LENGTH:
+        return f"{at}: length {n:.3g} is too small to normalise (at least {MIN_LENGTH:g})"
+    return None
+
+
+def _near_zero_scale(s: Vec3) -> str | None:
+    if 0.0 in s:
+        return "a scale component is 0, which makes the model matrix singular"
+    small = min(s, key=abs)
+    if abs(small) < MIN_SCALE:
+        return (f"a scale component ({small:.3g}) is closer to 0 than {MIN_SCALE:g}, which makes the model "
+                "matrix singular in float32")
+    return None
+
+
+def _inside(base: Path, rel: str, at: str, errors: list[str]) -> Path | None:
+    """The existing file ``rel`` (relative to the scene's folder ``base``) resolved, symlinks
+    followed; None, with an error naming ``at``, when it is missing, cannot be resolved or
+    resolves outside ``base``."""
+    try:
+        if "\0" in rel:
+            raise ValueError("the name contains a NUL character")
+        root = base.resolve()
+        p = (base / rel).resolve()
+        inside = p.is_relative_to(root)
+        exists = inside and p.is_file()
+    except (OSError, RuntimeError, ValueError) as e:       # RuntimeError: a symlink loop
+        errors.append(f"{at}: {rel!r} cannot be resolved: {getattr(e, 'strerror', None) or e}")
+        return None
+    if not inside:
+        errors.append(f"{at}: {rel!r} resolves to {p}, outside the scene's folder {root} "
+                      "(a scene reads files inside its own folder only)")
+        return None
+    if not exists:
+        errors.append(f"{at}: file {rel!r} not found (looked for {p})")
+        return None
+    return p
+
+
 def _build(data: dict, path: Path, where: str) -> Scene:
     errors: list[str] = []
     base = path.parent
@@ -501,11 +585,20 @@ def _build(data: dict, path: Path, where: str) -> Scene:
     cam_d = {**_defaults("camera"), **data["camera"]}
     if cam_d["far"] <= cam_d["near"]:
         errors.append(f"camera.far: {cam_d['far']} must be greater than camera.near ({cam_d['near']})")
+    w, h = data["size"]
+    fov_x = 2.0 * math.degrees(math.atan(w / h * math.tan(math.radians(cam_d["fov_y_deg"]) / 2.0)))
+    if fov_x >= MAX_FOV_X_DEG:
+        most = 2.0 * math.degrees(math.atan(math.tan(math.radians(MAX_FOV_X_DEG) / 2.0) * h / w))
+        errors.append(f"camera.fov_y_deg: {cam_d['fov_y_deg']} with a {w} x {h} image gives a horizontal field of "
+                      f"view of {fov_x:.2f} degrees, where every object is a sliver; it must be below "
+                      f"{MAX_FOV_X_DEG:g} (at this size: fov_y_deg < {most:.3g})")
     key_defaults = _defaults("camera_key")
     ckeys = [{**key_defaults, **k} for k in cam_d["keys"]]
     camera = Camera(float(cam_d["fov_y_deg"]), float(cam_d["near"]), float(cam_d["far"]),
                     tuple(CameraKey(k["frame"], _vec(k["position"]), _vec(k["target"]), _vec(k["up"])) for k in ckeys))
-    if _increasing(ckeys, "camera.keys", errors):
+    short_up = [m for i, k in enumerate(camera.keys) if (m := _too_short(k.up, f"camera.keys[{i}].up"))]
+    errors += short_up
+    if not short_up and _increasing(ckeys, "camera.keys", errors):
         key_frames = [k.frame for k in camera.keys]
         for f in sorted(set(range(top["frames"])) | set(key_frames)):
             try:
@@ -522,8 +615,8 @@ def _build(data: dict, path: Path, where: str) -> Scene:
     lights = []
     for i, l in enumerate(top["lights"]):
         l = {**_defaults("light"), **l}
-        if not any(l["direction"]):
-            errors.append(f"lights[{i}].direction: must not be the zero vector")
+        if why := _too_short(_vec(l["direction"]), f"lights[{i}].direction"):
+            errors.append(why)
         lights.append(DirectionalLight(l["kind"], _vec(l["direction"]), _vec(l["color"])))
 
     # ramps and textures (one namespace, so a string in params names at most one)
@@ -536,10 +629,8 @@ def _build(data: dict, path: Path, where: str) -> Scene:
                           "share one namespace")
         image = None
         if "image" in t:
-            image = (base / t["image"]).resolve()
-            if not image.is_file():
-                errors.append(f"{field_path(['textures', n, 'image'])}: file {t['image']!r} not found (looked for {image})")
-        textures[n] = Texture(n, t.get("generate"), dict(t.get("params", {})), image)
+            image = _inside(base, t["image"], field_path(["textures", n, "image"]), errors)
+        textures[n] = Texture(n, t.get("generate"), dict(t.get("params", {})), image, where)
 
     # objects
     objects, seen = [], {}
@@ -552,12 +643,11 @@ def _build(data: dict, path: Path, where: str) -> Scene:
         mesh_d = dict(o["mesh"])
         kind = mesh_d.pop("kind")
         args = {**_defaults(f"mesh_{kind}"), **mesh_d}
+        root = None
         if kind == "gltf":
-            gpath = (base / args["path"]).resolve()
-            if not gpath.is_file():
-                errors.append(f"{at}.mesh.path: file {args['path']!r} not found (looked for {gpath})")
-            args["path"] = gpath
-        spec = MeshSpec(kind, tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in args.items())))
+            args["path"] = _inside(base, args["path"], f"{at}.mesh.path", errors) or args["path"]
+            root = base.resolve()
+        spec = MeshSpec(kind, tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in args.items())), root)
         tr_d = {**_defaults("transform"), **o["transform"]}
         transform = Transform(_vec(tr_d["translate"]), _vec(tr_d["rotate_deg"]), _scale3(tr_d["scale"]))
         keys = tuple(ObjectKey(k["frame"],
@@ -571,14 +661,12 @@ def _build(data: dict, path: Path, where: str) -> Scene:
         obj = SceneObject(o["name"], i, spec, transform, o["technique"], dict(o["params"]), keys)
         if _increasing(o["keys"], f"{at}.keys", errors):
             if not any(k.scale is not None for k in keys):
-                if 0.0 in transform.scale:
-                    errors.append(f"{at}.transform.scale: a scale component is 0, which makes the model "
-                                  "matrix singular")
+                if why := _near_zero_scale(transform.scale):
+                    errors.append(f"{at}.transform.scale: {why}")
             else:
                 for f in sorted(set(range(top["frames"])) | {k.frame for k in keys}):
-                    if 0.0 in obj.transform_at(f).scale:
-                        errors.append(f"{at}.keys (frame {f}): a scale component is 0, which makes the "
-                                      "model matrix singular")
+                    if why := _near_zero_scale(obj.transform_at(f).scale):
+                        errors.append(f"{at}.keys (frame {f}): {why}")
                         break
         objects.append(obj)
 

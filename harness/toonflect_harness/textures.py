@@ -17,7 +17,8 @@ Generators
   (128 = none, 0 = -1, 255 = +1), B 0, A 255. Octave k (k = 0 .. octaves - 1) has
   frequencies up to 2^k and amplitude 2^-k; each channel is scaled so its largest
   magnitude is 1.
-Images are read with OpenImageIO and converted to rgba8, rows top to bottom.
+Images are read with OpenImageIO and converted to rgba8, rows top to bottom; each side at most
+`MAX_SIZE`. Every error is a SceneError naming the scene file and `textures.<name>`.
 All outputs are H x W x 4 uint8 arrays, deterministic for the same parameters.
 """
 from __future__ import annotations
@@ -92,22 +93,31 @@ def displacement(size: int = 64, seed: int = 1, octaves: int = 3) -> np.ndarray:
 GENERATORS = {"streaks": streaks, "band": band, "displacement": displacement}
 
 
+MAX_SIZE = 16384         # largest image side every runtime takes (the scene schema's largest frame)
+
+
 def load(tex: Texture) -> np.ndarray:
+    """The texture's H x W x 4 uint8 pixels. Raises SceneError naming the scene file (``tex.where``)
+    and the texture's field."""
+    at = f"{tex.where}: textures.{tex.name}" if tex.where else f"textures.{tex.name}"
     if tex.generate is not None:
         gen = GENERATORS.get(tex.generate)
         if gen is None:
-            raise SceneError(f"textures.{tex.name}.generate: unknown generator '{tex.generate}' (known: {', '.join(GENERATORS)})")
+            raise SceneError(f"{at}.generate: unknown generator '{tex.generate}' (known: {', '.join(GENERATORS)})")
         try:
             return gen(**tex.params)
-        except (TypeError, ValueError) as e:
-            raise SceneError(f"textures.{tex.name}.params: {e}") from None
+        except (TypeError, ValueError, ZeroDivisionError, OverflowError, IndexError) as e:
+            raise SceneError(f"{at}.params: {e}") from None
     import OpenImageIO as oiio
     buf = oiio.ImageBuf(str(tex.image))
     if buf.has_error:
-        raise SceneError(f"{tex.image}: cannot read image: {buf.geterror()}")
+        raise SceneError(f"{at}.image: {tex.image}: cannot read image: {buf.geterror()}")
+    spec = buf.spec()
+    if not (1 <= spec.width <= MAX_SIZE and 1 <= spec.height <= MAX_SIZE):
+        raise SceneError(f"{at}.image: {tex.image}: {spec.width} x {spec.height} pixels; each side must be 1 .. {MAX_SIZE}")
     px = buf.get_pixels(oiio.UINT8)
-    if px is None or px.ndim != 3:
-        raise SceneError(f"{tex.image}: cannot read image pixels")
+    if px is None or px.ndim != 3 or buf.has_error:
+        raise SceneError(f"{at}.image: {tex.image}: cannot read image pixels: {buf.geterror()}")
     h, w, c = px.shape
     out = np.full((h, w, 4), 255, dtype=np.uint8)
     if c == 1:
