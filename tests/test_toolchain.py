@@ -323,15 +323,19 @@ def test_scene_builds_only_the_variants_it_uses(tmp_path):
 def test_compile_a_teams_own_shaders(tmp_path):
     fx = ROOT / "tests" / "fixtures" / "team"
     out = tmp_path / "out"
-    p = toonflect("compile", "-I", ROOT / "include", "-I", fx / "inc", "-D", "HATCH_LEVELS=3",
-                  fx / "hatch.vert", fx / "hatch.frag", fx / "blur.comp", "--out", out,
-                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, check=0)
+    args = ("compile", "-I", ROOT / "include", "-I", fx / "inc", "-D", "HATCH_LEVELS=3",
+            fx / "hatch.vert", fx / "hatch.frag", fx / "blur.comp", "--out", out)
+    # by default every target is required: the compute stage has no GLSL ES 3.00
+    p = toonflect(*args, env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, check=1)
+    assert "1 stage x target pair(s) of required targets" in p.stderr
+    p = toonflect(*args, "--require", "spirv,wgsl,hlsl,glsl310es", env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, check=0)
     for f in ("hatch.vert", "hatch.frag"):
         for t, ext in (("spirv", "spv"), ("wgsl", "wgsl"), ("hlsl", "hlsl"), ("glsl300es", "glsl"), ("glsl310es", "glsl")):
             assert (out / t / f"{f}.{ext}").stat().st_size > 0
     assert not (out / "glsl300es" / "blur.comp.glsl").exists()
     assert (out / "glsl310es" / "blur.comp.glsl").exists()
-    assert "blur.comp" in p.stderr and "glsl300es" in p.stderr and "unsupported" in p.stderr
+    assert re.search(r"blur\.comp +ok +ok +ok +unsupported +ok", p.stdout), p.stdout
+    assert "blur.comp: glsl300es: GLSL ES 3.00 has no compute shaders" in p.stdout
     m = json.loads((out / "manifest.json").read_text())
     blur = m["shaders"]["blur.comp"]
     assert blur["targets"]["glsl300es"]["status"] == "unsupported" and blur["targets"]["glsl300es"]["reason"]
@@ -367,7 +371,7 @@ FRAG = "#version 450\n#extension GL_GOOGLE_include_directive : require\n#include
 def test_error_in_included_file_names_the_include_and_line(tmp_path):
     p = _compile_err(tmp_path, "s.frag", {"s.frag": FRAG, "inc/a.glsl": "// a\nfloat f() {\n    return 1.0 +;\n}\n"})
     assert re.search(r"inc/a\.glsl:3(:\d+)?: error: ", p.stderr), p.stderr
-    assert not (tmp_path / "out").exists()
+    assert not (tmp_path / "out" / "spirv").exists()     # the manifest records the error; no output
 
 
 def test_type_error_names_file_line_and_column(tmp_path):
@@ -503,4 +507,4 @@ def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
     named = {Path(re.match(r"^(\S+?)(:\d+)*: error: ", l).group(1)).name for l in errs if ": error: " in l}
     unreported = [f.name for f in files if f.name not in named]
     assert not unreported, f"damaged files without an error: {unreported}\n{p.stderr}"
-    assert not (tmp_path / "out").exists()
+    assert not [q for q in (tmp_path / "out").rglob("*") if q.is_file() and q.name != "manifest.json"]

@@ -72,22 +72,42 @@ def build(targets_spec, features, scenes, check, out, shaders_dir, include_dir, 
 
 
 @cli.command()
-@click.argument("files", nargs=-1, required=True, type=click.Path(path_type=Path))
-@click.option("--out", type=click.Path(path_type=Path), required=True, help="Output folder.")
+@click.argument("paths", nargs=-1, required=True, type=click.Path(path_type=Path))
+@click.option("--out", type=click.Path(path_type=Path), required=True, help="Output folder: OUT/<target>/<relpath>.<ext>.")
 @click.option("-I", "include_dirs", multiple=True, type=click.Path(path_type=Path), help="Include directory (repeatable).")
 @click.option("-D", "defines", multiple=True, metavar="NAME[=VALUE]", help="Preprocessor define (repeatable).")
 @click.option("--targets", "targets_spec", metavar="LIST", help="Comma-separated targets (default: all).")
+@click.option("--require", "require_spec", metavar="LIST",
+              help="Targets every stage must reach (default: all targets compiled); exit 1 otherwise.")
+@click.option("--sampler-binding-offset", type=click.IntRange(1, 999), default=None,
+              help="Binding of a split combined sampler's sampler: its binding + N (default 100).")
 @click.option("-j", "--jobs", type=click.IntRange(1, 256), default=None)
-@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
-def compile(files, out, include_dirs, defines, targets_spec, jobs, as_json):
-    """Cross-compile standalone stage files (*.vert, *.frag, *.comp) to every target."""
-    from . import build as b
+@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON instead of the table.")
+def compile(paths, out, include_dirs, defines, targets_spec, require_spec, sampler_binding_offset, jobs, as_json):
+    """Cross-compile stage files and folders (*.vert, *.frag, *.comp, recursively) to every target."""
+    from . import tree
     from .preprocess import parse_define
     defs = dict(parse_define(d) for d in defines)
-    report = b.compile_files(list(files), out, _targets(targets_spec), list(include_dirs), defs, jobs)
-    for w in report.warnings:
-        click.echo(w, err=True)
-    click.echo(json.dumps(report.as_dict()) if as_json else report.summary())
+    names = _targets(targets_spec)
+    require = None
+    if require_spec is not None:
+        from . import targets as tg
+        require = tg.parse_targets(require_spec, tg.load_all()) if require_spec.strip() else []
+    report = tree.compile_tree(list(paths), out, names, list(include_dirs), defs, jobs, require,
+                               sampler_binding_offset)
+    seen = set()
+    for s in report.stages.values():                   # errors as `path:line: error:` lines
+        for t in names:
+            v = s["targets"][t]
+            if v["status"] == "error" and v["message"] not in seen:
+                seen.add(v["message"])
+                click.echo(v["message"], err=True)
+    click.echo(json.dumps(report.as_dict(), indent=1) if as_json else tree.table(report))
+    failed = report.failed_required()
+    if failed:
+        click.echo(f"toonflect: error: {len(failed)} stage x target pair(s) of required targets "
+                   f"({', '.join(report.require)}) not ok", err=True)
+        sys.exit(1)
 
 
 try:

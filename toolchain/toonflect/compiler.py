@@ -57,6 +57,8 @@ class Unit:
     stage: str                           # vertex | fragment | compute
     defines: dict[str, str]
     include_dirs: list[Path]
+    root: Path | None = None             # a tree given to `compile`: includes may resolve inside it
+    prelude: str = ""                    # text after #version (a writer gap fill's helpers)
 
 
 @dataclass
@@ -69,13 +71,17 @@ class StageResult:
     outputs: dict[str, dict] = field(default_factory=dict)
     errors: list[Diagnostic] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    # per target: the message of a target that failed (a validator rejected naga's output,
+    # naga failed); `errors` are stage errors that leave no target (glslang, includes)
+    target_errors: dict[str, str] = field(default_factory=dict)
 
 
 class Compiler:
     """One build's compiler: a cache, a lazily started native pool, and tool versions."""
 
-    def __init__(self, cache: Cache, jobs: int | None = None):
+    def __init__(self, cache: Cache, jobs: int | None = None, sampler_binding_offset: int | None = None):
         from . import native
+        self.sampler_binding_offset = sampler_binding_offset
         self._native = native
         self.cache = cache
         self.jobs = jobs
@@ -123,7 +129,7 @@ class Compiler:
         results = []
         for u in units:
             try:
-                flat = flatten(u.source, u.include_dirs, u.defines)
+                flat = flatten(u.source, u.include_dirs, u.defines, root=u.root, prelude=u.prelude)
             except CompileError as e:       # an include problem: report it with every other error
                 r = StageResult(u, Flattened("", [u.source]), "")
                 r.errors.extend(e.diagnostics or [Diagnostic(display(u.source), None, None, str(e))])
@@ -290,9 +296,10 @@ class Compiler:
     def _translate_plan(self, r: StageResult, targets: list[str]):
         """(targets still to translate, cache keys); cached outputs and reflection are filled in."""
         sha = hashlib.sha256(r.spirv).hexdigest()
+        opts = {} if self.sampler_binding_offset is None else {"sampler_binding_offset": self.sampler_binding_offset}
         keys = {t: key_of({"op": "naga_translate", "spirv": sha, "stage": r.unit.stage, "target": t,
-                           "tools": self.key_tools}) for t in targets}
-        keys["reflection"] = key_of({"op": "reflect", "spirv": sha, "stage": r.unit.stage, "tools": self.key_tools})
+                           "tools": self.key_tools, **opts}) for t in targets}
+        keys["reflection"] = key_of({"op": "reflect", "spirv": sha, "stage": r.unit.stage, "tools": self.key_tools, **opts})
         missing = []
         for t, k in keys.items():
             v = self.cache.get(k)
@@ -306,25 +313,46 @@ class Compiler:
         return missing, keys
 
     def _translate_request(self, r: StageResult, targets: list[str]) -> dict:
-        return {"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
-                "stage": NATIVE_STAGE[r.unit.stage], "targets": targets}
+        req = {"op": "naga_translate", "spirv": base64.b64encode(r.spirv).decode(),
+               "stage": NATIVE_STAGE[r.unit.stage], "targets": targets}
+        if self.sampler_binding_offset is not None:
+            req["sampler_binding_offset"] = self.sampler_binding_offset
+        return req
 
     def _accept_translation(self, r: StageResult, part: list[str], keys: dict, resp: dict) -> None:
-        name = display(r.unit.source)
-        if not resp.get("ok"):
-            msg = "naga could not read the SPIR-V glslang produced: " + (resp.get("log") or resp.get("error") or "").strip()
-            if not any(d.message == msg for d in r.errors):
-                r.errors.append(Diagnostic(name, None, None, msg))
+        """Record one naga_translate answer. naga failing to read the SPIR-V fails every
+        translated target of the stage: as "unsupported" when naga 30 cannot express what
+        glslang produced (valid SPIR-V), else as that target's error. The reflection of a
+        stage naga cannot read is an empty one: the SPIR-V target still ships."""
+        if "error" in resp:                          # the request itself was refused
+            for t in part:
+                r.target_errors[t] = f"toonflect-native refused the request: {resp['error']}"
+            return
+        if resp.get("reflection") is None and not resp.get("outputs"):
+            log = (resp.get("log") or "").strip() or "naga failed without a message"
+            if r.reflection is None:
+                r.reflection = empty_reflection(r.unit.stage, log)
+            for t in part:
+                if resp.get("unsupported"):
+                    entry = {"ok": False, "unsupported": f"{t}: {log}", "text": "", "log": log,
+                             "validated_by": [], "bindings": None, "entry_point": None}
+                    r.outputs[t] = entry
+                    self.cache.put(keys[t], entry)
+                    self.cache.put(keys["reflection"], r.reflection)
+                else:
+                    r.target_errors[t] = f"naga could not read the SPIR-V glslang produced: {log}"
             return
         if r.reflection is None:
-            r.reflection = resp["reflection"]
+            r.reflection = dict(resp["reflection"], combined_samplers=resp.get("combined_samplers") or [],
+                                spec_constants=resp.get("spec_constants") or [])
             self.cache.put(keys["reflection"], r.reflection)
         for t in part:
             out = resp["outputs"].get(t)
             if out is None:
-                r.errors.append(Diagnostic(name, None, None, f"{t}: no output from toonflect-native"))
+                r.target_errors[t] = "no output from toonflect-native"
                 continue
-            entry = {k: out.get(k) for k in ("ok", "unsupported", "text", "log", "validated_by", "bindings", "entry_point")}
+            entry = {k: out.get(k) for k in ("ok", "unsupported", "text", "log", "validated_by", "bindings",
+                                             "entry_point", "writer_gap")}
             r.outputs[t] = entry
             if entry["ok"] or entry.get("unsupported"):
                 self.cache.put(keys[t], entry)
@@ -341,7 +369,7 @@ class Compiler:
                 if out.get("unsupported"):
                     r.warnings.append(f"{name}: warning: {t}: unsupported: {out['unsupported']}")
                 else:
-                    r.errors.append(Diagnostic(name, None, None, f"{t} ({r.unit.stage}): " + (out.get("log") or "failed").strip()))
+                    r.target_errors[t] = target_failure_message(t, out.get("log") or "")
 
     def _tint(self, results: list[StageResult]) -> None:
         """Optional second WGSL validator (Chrome's tint), when a tint binary is installed."""
@@ -369,7 +397,7 @@ class Compiler:
                 if err is None:
                     self.tint_validated += 1
                 else:
-                    r.errors.append(Diagnostic(display(r.unit.source), None, None, f"wgsl: tint rejected naga's output: {err}"))
+                    r.target_errors["wgsl"] = f"tint rejected naga's WGSL: {err}"
 
 
 _sha_cache: dict[str, str] = {}
@@ -381,8 +409,32 @@ def _file_sha(path: str) -> str:
     return _sha_cache[path]
 
 
+VALIDATOR = {"wgsl": "naga's WGSL validator", "hlsl": "glslang's HLSL front end",
+             "glsl300es": "glslang (GLSL ES 3.00)", "glsl310es": "glslang (GLSL ES 3.10)"}
+
+
+def target_failure_message(target: str, log: str) -> str:
+    """One target's failure, naming the tool: never empty."""
+    log = log.strip()
+    if not log:
+        return f"naga's {target} output failed without a message"
+    if log.startswith(("ERROR:", "WARNING:")) or "spirv-val" in log.splitlines()[0]:
+        lines = [l for l in log.splitlines() if l.strip() and "compilation errors" not in l]
+        return f"{VALIDATOR.get(target, 'the validator')} rejected naga's {target} output: " + " / ".join(lines)
+    return log
+
+
+def empty_reflection(stage: str, why: str) -> dict:
+    """The reflection of a stage naga could not read (its SPIR-V still ships)."""
+    return {"entry_point": "main", "workgroup_size": None, "inputs": [], "outputs": [], "builtins": {},
+            "resources": [], "push_constants": None, "combined_samplers": [], "spec_constants": [],
+            "unreadable": why}
+
+
 def raise_errors(results: list[StageResult]) -> None:
     diags = [d for r in results for d in r.errors]
+    diags += [Diagnostic(display(r.unit.source), None, None, f"{t} ({r.unit.stage}): {msg}")
+              for r in results for t, msg in r.target_errors.items()]
     if diags:
         # the same error in a shared include shows once per stage that includes it: dedupe
         seen, uniq = set(), []

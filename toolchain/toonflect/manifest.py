@@ -118,6 +118,8 @@ def glsl_binding(r: dict, b: dict) -> dict:
 
 
 def _target_entry(res: StageResult, t: str, rel: str) -> dict:
+    if t != "spirv" and t not in res.outputs:
+        return {"status": "error", "message": res.target_errors.get(t, "no output")}
     if t == "spirv":
         return {"status": "ok", "path": rel, "sha256": hashlib.sha256(res.spirv).hexdigest(),
                 "entry_point": res.reflection["entry_point"], "validated_by": ["spirv-val"]}
@@ -155,3 +157,54 @@ def stage_entry(res: StageResult, target_names: list[str], rels: dict[str, str])
         "push_constants": refl.get("push_constants"),
         "targets": {t: _target_entry(res, t, rels[t]) for t in target_names},
     }
+
+
+def combined_sampler_entries(res: StageResult, target_names: list[str], resources: list[dict]) -> list[dict]:
+    """What each target binds for each combined image sampler of the source: SPIR-V keeps
+    the combined sampler at its set/binding; naga's targets see a texture at that binding
+    and a sampler at `sampler_binding` (the split, spirv_pass.rs), and GLSL ES combines them
+    again into one sampler uniform. `resources` (the stage entry's) get the SPIR-V side
+    corrected: the split sampler does not exist there."""
+    out = []
+    for s in (res.reflection or {}).get("combined_samplers", []):
+        tex = next((r for r in resources if (r["set"], r["binding"]) == (s["set"], s["binding"])), None)
+        smp = next((r for r in resources if (r["set"], r["binding"]) == (s["set"], s["sampler_binding"])), None)
+        spirv = {"set": s["set"], "binding": s["binding"], "combined_image_sampler": s["name"]}
+        for r in (tex, smp):
+            if r is not None:
+                r["split_from"] = s["name"]
+                if "spirv" in r.get("targets", {}):
+                    r["targets"]["spirv"] = dict(spirv)
+        targets = {}
+        for t in target_names:
+            if t == "spirv":
+                targets[t] = dict(spirv, kind="combined_image_sampler")
+            elif tex is None or t not in tex.get("targets", {}):
+                continue
+            elif t == "wgsl":
+                targets[t] = {"texture": tex["targets"][t], "sampler": (smp or {}).get("targets", {}).get(t)}
+            elif t == "hlsl":
+                targets[t] = {"texture": tex["targets"][t], "sampler": (smp or {}).get("targets", {}).get(t)}
+            else:
+                targets[t] = tex["targets"][t]
+        out.append({"name": s["name"], "set": s["set"], "binding": s["binding"],
+                    "sampler_binding": s["sampler_binding"], "array_size": s.get("array_size"), "targets": targets})
+    return out
+
+
+def spec_constant_entries(res: StageResult, target_names: list[str]) -> list[dict]:
+    """Each specialization constant: SPIR-V keeps it (VkSpecializationInfo works); WGSL
+    keeps it as an `override` with the same id where naga could, else its default is
+    folded in; HLSL and GLSL ES always get the default value folded in."""
+    out = []
+    for c in (res.reflection or {}).get("spec_constants", []):
+        per = {}
+        for t in target_names:
+            if t == "spirv":
+                per[t] = {"specializable": True, "constant_id": c["id"]}
+            elif t == "wgsl" and c.get("wgsl") == "override":
+                per[t] = {"override": True, "id": c["id"]}
+            else:
+                per[t] = {"folded": c["default"]}
+        out.append({"id": c["id"], "name": c.get("name"), "type": c["type"], "default": c["default"], "targets": per})
+    return out

@@ -9,6 +9,10 @@ Contract
 - The output keeps every line's origin with `#line N "path"` directives
   (GL_GOOGLE_cpp_style_line_directive), so glslang reports errors at the canonical file and
   line. Defines are inserted right after `#version`, in sorted order.
+- An `#include` inside a region that `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else` make inactive
+  (given the -D defines and the `#define`/`#undef` lines met so far) is not resolved: it
+  becomes an empty line. A condition this module cannot evaluate (a function-like macro, an
+  unknown operator) counts as active, so its includes are resolved as before.
 - The flattened text is what the cache key covers: an edit to an include changes exactly the
   stages that include it.
 """
@@ -40,12 +44,137 @@ def parse_define(spec: str) -> tuple[str, str]:
     return name, value if value else "1"
 
 
-def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str]) -> Flattened:
+_DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*(?://.*)?$")
+_IDENT = re.compile(r"[A-Za-z_]\w*")
+_DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
+
+
+class _Unknown(Exception):
+    pass
+
+
+def _eval_int(expr: str) -> int:
+    """A C preprocessor constant expression of integers (identifiers already replaced)."""
+    import ast
+    e = re.sub(r"\b(0[xX][0-9a-fA-F]+|\d+)[uUlL]*\b", r"\1", expr)
+    e = e.replace("&&", " and ").replace("||", " or ")
+    e = re.sub(r"!(?!=)", " not ", e)
+    try:
+        tree = ast.parse(e.strip(), mode="eval")
+    except SyntaxError:
+        raise _Unknown(expr) from None
+    ops = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
+           ast.FloorDiv: lambda a, b: int(a / b), ast.Div: lambda a, b: int(a / b), ast.Mod: lambda a, b: a % b,
+           ast.LShift: lambda a, b: a << b, ast.RShift: lambda a, b: a >> b, ast.BitAnd: lambda a, b: a & b,
+           ast.BitOr: lambda a, b: a | b, ast.BitXor: lambda a, b: a ^ b}
+    cmps = {ast.Eq: lambda a, b: a == b, ast.NotEq: lambda a, b: a != b, ast.Lt: lambda a, b: a < b,
+            ast.LtE: lambda a, b: a <= b, ast.Gt: lambda a, b: a > b, ast.GtE: lambda a, b: a >= b}
+
+    def ev(n):
+        if isinstance(n, ast.Constant) and isinstance(n.value, int):
+            return n.value
+        if isinstance(n, ast.BoolOp):
+            vals = [ev(v) for v in n.values]
+            return int(all(vals)) if isinstance(n.op, ast.And) else int(any(vals))
+        if isinstance(n, ast.UnaryOp):
+            v = ev(n.operand)
+            return {ast.Not: lambda: int(not v), ast.USub: lambda: -v, ast.UAdd: lambda: v, ast.Invert: lambda: ~v}[type(n.op)]()
+        if isinstance(n, ast.BinOp) and type(n.op) in ops:
+            return ops[type(n.op)](ev(n.left), ev(n.right))
+        if isinstance(n, ast.Compare):
+            left, res = ev(n.left), True
+            for op_, c in zip(n.ops, n.comparators):
+                right = ev(c)
+                res = res and cmps[type(op_)](left, right)
+                left = right
+            return int(res)
+        if isinstance(n, ast.IfExp):
+            return ev(n.body) if ev(n.test) else ev(n.orelse)
+        raise _Unknown(expr)
+    try:
+        return ev(tree.body)
+    except (ZeroDivisionError, KeyError, TypeError):
+        raise _Unknown(expr) from None
+
+
+class _Conditions:
+    """Which lines are active, for deciding whether an #include is resolved."""
+
+    def __init__(self):
+        self.macros: dict[str, str | None] = {}     # None: function-like (cannot evaluate)
+        self.stack: list[list] = []                 # [parent_active, active, taken, unknown]
+
+    @property
+    def active(self) -> bool:
+        return not self.stack or self.stack[-1][1]
+
+    def define(self, name: str, value: str) -> None:
+        self.macros[name] = value
+
+    def _value(self, expr: str) -> int | None:
+        try:
+            e = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in self.macros else "0", expr)
+            for _ in range(16):
+                def sub(m):
+                    name = m.group(0)
+                    if name not in self.macros:
+                        return "0"
+                    if self.macros[name] is None:
+                        raise _Unknown(name)
+                    return f"({self.macros[name] or '0'})"
+                new = _IDENT.sub(sub, e)
+                if new == e:
+                    break
+                e = new
+            return _eval_int(e)
+        except _Unknown:
+            return None
+
+    def line(self, text: str) -> None:
+        m = _DIRECTIVE.match(text)
+        if not m:
+            return
+        d, rest = m.group(1), m.group(2)
+        if d in ("if", "ifdef", "ifndef"):
+            if d == "if":
+                v = self._value(rest)
+            else:
+                name = rest.split()[0] if rest.split() else ""
+                v = int((name in self.macros) == (d == "ifdef"))
+            unknown = v is None
+            on = self.active and (unknown or bool(v))
+            self.stack.append([self.active, on, on and not unknown, unknown])
+        elif d == "elif" and self.stack:
+            f = self.stack[-1]
+            v = self._value(rest)
+            if f[2] and not f[3]:
+                f[1] = False
+            else:
+                f[3] = f[3] or v is None
+                f[1] = f[0] and (v is None or bool(v))
+                f[2] = f[2] or (f[1] and v is not None)
+        elif d == "else" and self.stack:
+            f = self.stack[-1]
+            f[1] = f[0] and (f[3] or not f[2])
+            f[2] = True
+        elif d == "endif" and self.stack:
+            self.stack.pop()
+        elif d == "define" and self.active:
+            mm = re.match(r"([A-Za-z_]\w*)(\()?\s*(.*)$", rest)
+            if mm:
+                self.macros[mm.group(1)] = None if mm.group(2) else mm.group(3)
+        elif d == "undef" and self.active:
+            self.macros.pop(rest.split()[0] if rest.split() else "", None)
+
+
+def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str], root: Path | None = None,
+            prelude: str = "") -> Flattened:
     path = Path(path).resolve()
-    roots = [path.parent] + [Path(d).resolve() for d in include_dirs]
+    roots = [path.parent] + [Path(d).resolve() for d in include_dirs] + ([Path(root).resolve()] if root else [])
     out: list[str] = []
     files: list[Path] = []
     stack: list[Path] = []
+    cond = _Conditions()
 
     def emit_file(file: Path, top: bool) -> None:
         stack.append(file)
@@ -68,11 +197,18 @@ def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str]) -> Fl
                 out.append("#extension GL_GOOGLE_cpp_style_line_directive : require")
                 for key in sorted(defines):
                     out.append(f"#define {key} {defines[key]}")
+                    cond.define(key, defines[key])
+                if prelude:
+                    out.append(prelude.rstrip("\n"))
                 out.append(f'#line {lineno + 1} "{name}"')
                 continue
             m = _INCLUDE.match(line)
             if not m:
+                cond.line(line)
                 out.append(line)
+                continue
+            if not cond.active:
+                out.append("")       # inside an inactive #if: not resolved
                 continue
             target = m.group(1) if m.group(1) is not None else m.group(2)
             resolved = _resolve(target, file, include_dirs, roots, name, lineno, line)

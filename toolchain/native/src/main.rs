@@ -6,6 +6,7 @@ mod hlsl_fix;
 mod panics;
 mod reflect;
 mod spirv_info;
+mod spirv_pass;
 mod translate;
 
 use std::collections::BTreeMap;
@@ -145,15 +146,20 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
     }
     let mut o = Obj::new();
     let t_start = std::time::Instant::now();
-    let parsed = match panics::guard(|| translate::parse_spirv(&words, stage)) {
+    let offset = match req.get("sampler_binding_offset") {
+        None | Some(Value::Null) => translate::DEFAULT_SAMPLER_OFFSET,
+        Some(v) => v.as_u64().and_then(|n| u32::try_from(n).ok()).ok_or("sampler_binding_offset must be a non-negative integer")?,
+    };
+    let parsed = match panics::guard(|| translate::parse_spirv_with(&words, stage, offset)) {
         Ok(r) => r,
-        Err(p) => Err(format!("naga panicked: {p}")),
+        Err(p) => Err(translate::ParseFailure { message: format!("naga panicked: {p}"), unsupported: false }),
     };
     let parsed = match parsed {
         Ok(p) => p,
         Err(e) => {
             o.insert("ok".into(), json!(false));
-            o.insert("log".into(), json!(e));
+            o.insert("log".into(), json!(e.message));
+            o.insert("unsupported".into(), json!(e.unsupported));
             o.insert("reflection".into(), Value::Null);
             o.insert("outputs".into(), json!({}));
             return Ok(o);
@@ -202,6 +208,8 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
     o.insert("log".into(), json!(log));
     o.insert("reflection".into(), reflection);
     o.insert("outputs".into(), Value::Object(outputs));
+    o.insert("combined_samplers".into(), json!(parsed.splits.iter().map(|s| s.json()).collect::<Vec<_>>()));
+    o.insert("spec_constants".into(), json!(parsed.spec_constants));
     if opt_bool(req, "timing", false)? {
         o.insert("timings_ms".into(), Value::Object(timings));
     }

@@ -32,6 +32,28 @@ pub struct Parsed {
     pub info: ModuleInfo,
     pub ep_index: usize,
     pub spv: SpirvInfo,
+    /// The module with every override replaced by its default value (naga's
+    /// `process_overrides`), for the writers that have no overrides (HLSL, GLSL ES).
+    pub baked: Option<Box<Parsed>>,
+    /// Combined image samplers split for naga (spirv_pass::split_combined).
+    pub splits: Vec<crate::spirv_pass::Split>,
+    /// Specialization constants (SpecId, name, type, default) and what naga made of them:
+    /// "override" (kept: WGSL `override`) or "folded" (the default value, in every target).
+    pub spec_constants: Vec<Value>,
+    pub spec_folded: bool,
+}
+
+/// A failure to read valid SPIR-V: `unsupported` when naga 30 cannot express a construct
+/// glslang produced (spirv-val accepted the module), with the reason.
+pub struct ParseFailure {
+    pub message: String,
+    pub unsupported: bool,
+}
+
+impl From<String> for ParseFailure {
+    fn from(message: String) -> Self {
+        ParseFailure { message, unsupported: false }
+    }
 }
 
 pub fn validate_module(module: &Module, caps: Capabilities) -> Result<ModuleInfo, String> {
@@ -60,9 +82,8 @@ fn find_entry(module: &Module, stage: Option<Stage>) -> Result<usize, String> {
     })
 }
 
-pub fn parse_spirv(words: &[u32], stage: Option<Stage>) -> Result<Parsed, String> {
-    let patched = spirv_info::propagate_nonwritable(words);
-    let bytes = spirv_info::bytes_from_words(patched.as_deref().unwrap_or(words));
+fn naga_parse(words: &[u32], stage: Option<Stage>, original: &[u32]) -> Result<Parsed, String> {
+    let bytes = spirv_info::bytes_from_words(words);
     let options = naga::front::spv::Options {
         adjust_coordinate_space: true,
         strict_capabilities: false,
@@ -72,7 +93,87 @@ pub fn parse_spirv(words: &[u32], stage: Option<Stage>) -> Result<Parsed, String
         .map_err(|e| format!("naga spv-in: {}", error_chain(&e)))?;
     let info = validate_module(&module, Capabilities::all())?;
     let ep_index = find_entry(&module, stage)?;
-    Ok(Parsed { module, info, ep_index, spv: spirv_info::scan(words) })
+    Ok(Parsed {
+        module,
+        info,
+        ep_index,
+        spv: spirv_info::scan(original),
+        baked: None,
+        splits: vec![],
+        spec_constants: vec![],
+        spec_folded: false,
+    })
+}
+
+/// SPIR-V (glslang's, valid) -> naga module, through the passes naga's reader needs:
+/// readonly buffers, combined image samplers split, specialization constants kept as
+/// overrides where naga can read them, else folded to their defaults.
+pub const DEFAULT_SAMPLER_OFFSET: u32 = 100;
+
+pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32) -> Result<Parsed, ParseFailure> {
+    use crate::spirv_pass;
+    let unsupported = |m: String| ParseFailure { message: m, unsupported: true };
+    let mut input = spirv_info::propagate_nonwritable(words).unwrap_or_else(|| words.to_vec());
+    let mut splits = vec![];
+    if let Some((w, s)) = spirv_pass::split_combined(&input, sampler_offset)
+        .map_err(|e| unsupported(format!("combined image sampler: {e}")))?
+    {
+        input = w;
+        splits = s;
+    }
+    let (spec_constants, keepable) = spirv_pass::spec_constants(&input).map_err(ParseFailure::from)?;
+    let fold = |w: &[u32]| -> Result<Vec<u32>, ParseFailure> {
+        spirv_pass::fold_spec_constants(w)
+            .map_err(|e| unsupported(format!("specialization constants: {e}")))
+            .map(|o| o.unwrap_or_else(|| w.to_vec()))
+    };
+    let classify = |e: String| {
+        // glslang's SPIR-V passed spirv-val: whatever naga's reader or validator refuses
+        // is a construct naga 30 cannot express
+        unsupported(format!("naga 30 cannot read this SPIR-V: {e}"))
+    };
+    let (mut parsed, folded) = if spec_constants.is_empty() {
+        (naga_parse(&input, stage, words).map_err(classify)?, false)
+    } else if keepable {
+        match naga_parse(&input, stage, words) {
+            Ok(p) => (p, false),
+            Err(_) => (naga_parse(&fold(&input)?, stage, words).map_err(classify)?, true),
+        }
+    } else {
+        (naga_parse(&fold(&input)?, stage, words).map_err(classify)?, true)
+    };
+    if !parsed.module.overrides.is_empty() {
+        let ep = &parsed.module.entry_points[parsed.ep_index];
+        let (m, i) = naga::back::pipeline_constants::process_overrides(
+            &parsed.module,
+            &parsed.info,
+            Some((ep.stage, &ep.name)),
+            &Default::default(),
+        )
+        .map_err(|e| unsupported(format!("specialization constants: naga could not fold them: {}", error_chain(&e))))?;
+        let (m, i) = (m.into_owned(), i.into_owned());
+        let ep_index = find_entry(&m, stage).map_err(ParseFailure::from)?;
+        parsed.baked = Some(Box::new(Parsed {
+            module: m,
+            info: i,
+            ep_index,
+            spv: spirv_info::scan(words),
+            baked: None,
+            splits: vec![],
+            spec_constants: vec![],
+            spec_folded: true,
+        }));
+    }
+    parsed.spec_constants = spec_constants
+        .into_iter()
+        .map(|mut v| {
+            v["wgsl"] = json!(if folded { "folded" } else { "override" });
+            v
+        })
+        .collect();
+    parsed.spec_folded = folded;
+    parsed.splits = splits;
+    Ok(parsed)
 }
 
 /// One target's result object.
@@ -127,6 +228,15 @@ fn wgsl_bindings(module: &Module) -> Value {
 }
 
 pub fn to_wgsl(p: &Parsed) -> Value {
+    for (_, var) in p.module.global_variables.iter() {
+        if let TypeInner::BindingArray { .. } = p.module.types[var.ty].inner {
+            let reason = format!(
+                "wgsl: arrays of textures or samplers ('{}') need wgpu's native binding_array extension, which WebGPU does not have",
+                var.name.clone().unwrap_or_default()
+            );
+            return target_result(false, Some(reason.clone()), String::new(), reason, &[], Value::Null);
+        }
+    }
     let text = match wgsl::write_string(&p.module, &p.info, wgsl::WriterFlags::empty()) {
         Ok(t) => t,
         Err(e) => {
@@ -369,6 +479,12 @@ pub fn hlsl_compile(
 }
 
 pub fn to_hlsl(p: &Parsed, stage: Stage) -> Value {
+    if let Some(f) = hlsl_writer_gap(&p.module) {
+        let reason = format!("hlsl: naga 30's HLSL writer has no {f}() (write_expr_math {f})");
+        let mut r = target_result(false, Some(reason.clone()), String::new(), reason, &[], Value::Null);
+        r["writer_gap"] = json!(f);
+        return r;
+    }
     let options = match hlsl_options(&p.module) {
         Ok(o) => o,
         Err(e) => return target_result(false, Some(e.clone()), String::new(), e, &[], Value::Null),
@@ -402,6 +518,10 @@ pub fn to_hlsl(p: &Parsed, stage: Stage) -> Value {
     };
     let formats = storage_formats(&p.module);
     let c = hlsl_compile(&text, stage, &entry, true, &formats, "naga.hlsl");
+    if !c.ok && c.log.contains("sampler binding arrays") {
+        let reason = "hlsl: arrays of samplers: naga 30 indexes its sampler heap through a buffer, which the glslang HLSL validator cannot compile (not validated, not shipped)".to_string();
+        return target_result(false, Some(reason.clone()), String::new(), reason, &[], Value::Null);
+    }
     let mut bindings = hlsl_bindings(&p.module, &text, &entry);
     let storage: Vec<Value> = formats
         .iter()
@@ -452,8 +572,49 @@ fn rb_pair(module: &Module, h: naga::Handle<naga::GlobalVariable>) -> Value {
     }
 }
 
+/// What GLSL ES (or naga's GLSL writer) cannot express in this module, named.
+fn glsl_es_limit(m: &Module, version: u16, stage: Stage) -> Option<String> {
+    if version < 310 && stage == Stage::Comp {
+        return Some("glsl300es: GLSL ES 3.00 has no compute shaders".into());
+    }
+    for (_, var) in m.global_variables.iter() {
+        let name = var.name.clone().unwrap_or_default();
+        match m.types[var.ty].inner {
+            TypeInner::BindingArray { .. } => {
+                return Some(format!(
+                    "glsl{version}es: arrays of textures or samplers ('{name}') are not supported by naga 30's GLSL writer"
+                ))
+            }
+            TypeInner::Image { class: ImageClass::Storage { format, access }, .. }
+                if access.contains(StorageAccess::LOAD | StorageAccess::STORE)
+                    && !matches!(format, naga::StorageFormat::R32Float | naga::StorageFormat::R32Sint | naga::StorageFormat::R32Uint) =>
+            {
+                return Some(format!(
+                    "glsl{version}es: read-write image '{name}' has format {format:?}; GLSL ES allows read-write images only in r32f, r32i and r32ui"
+                ))
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Math functions naga 30's HLSL writer leaves unimplemented, used by this module.
+fn hlsl_writer_gap(m: &Module) -> Option<&'static str> {
+    let uses = |f: &naga::Function| {
+        f.expressions.iter().any(|(_, e)| matches!(e, naga::Expression::Math { fun: naga::MathFunction::Inverse, .. }))
+    };
+    if m.functions.iter().any(|(_, f)| uses(f)) || m.entry_points.iter().any(|ep| uses(&ep.function)) {
+        return Some("inverse");
+    }
+    None
+}
+
 pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
     let ep = &p.module.entry_points[p.ep_index];
+    if let Some(reason) = glsl_es_limit(&p.module, version, stage) {
+        return target_result(false, Some(reason.clone()), String::new(), reason, &[], Value::Null);
+    }
     // GLES 3.1 has no API to re-bind shader storage blocks or image uniforms (no
     // glShaderStorageBlockBinding; image units come from the shader), so for 3.10 those get
     // `layout(binding = N)`: N numbers the module's storage buffers, and separately its
@@ -619,9 +780,9 @@ pub const TARGETS: [&str; 4] = ["wgsl", "hlsl", "glsl300es", "glsl310es"];
 pub fn translate_target(p: &Parsed, stage: Stage, target: &str) -> Value {
     match guard(|| match target {
         "wgsl" => to_wgsl(p),
-        "hlsl" => to_hlsl(p, stage),
-        "glsl300es" => to_glsl_es(p, stage, 300),
-        "glsl310es" => to_glsl_es(p, stage, 310),
+        "hlsl" => to_hlsl(p.baked.as_deref().unwrap_or(p), stage),
+        "glsl300es" => to_glsl_es(p.baked.as_deref().unwrap_or(p), stage, 300),
+        "glsl310es" => to_glsl_es(p.baked.as_deref().unwrap_or(p), stage, 310),
         other => failure(format!("unknown target {other:?} (known: {})", TARGETS.join(", "))),
     }) {
         Ok(v) => v,
