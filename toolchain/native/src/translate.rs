@@ -137,7 +137,12 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
     } else if keepable {
         match naga_parse(&input, stage, words) {
             Ok(p) => (p, false),
-            Err(_) => (naga_parse(&fold(&input)?, stage, words).map_err(classify)?, true),
+            Err(e) => {
+                if std::env::var_os("TOONFLECT_NATIVE_DEBUG").is_some() {
+                    eprintln!("overrides refused by naga, folding: {e}");
+                }
+                (naga_parse(&fold(&input)?, stage, words).map_err(classify)?, true)
+            }
         }
     } else {
         (naga_parse(&fold(&input)?, stage, words).map_err(classify)?, true)

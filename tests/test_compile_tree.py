@@ -1,0 +1,190 @@
+"""`toonflect compile` on a team's own tree: per-target results, combined samplers, spec
+constants, writer gap fills, folders and layout, includes, --require / --json / exit codes."""
+from __future__ import annotations
+
+import json
+import re
+
+from conftest import toonflect
+
+FONT = """#version 450
+layout(set = 0, binding = 0) uniform sampler2D font;
+layout(set = 0, binding = 1) uniform samplerCube env;
+layout(set = 0, binding = 2) uniform sampler2DShadow shadow_map;
+layout(set = 0, binding = 3) uniform sampler2DArray cascades;
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 o;
+vec4 through(sampler2D s, vec2 c) { return texture(s, c); }
+void main() {
+    vec4 c = texture(font, uv) + through(font, uv) + texture(env, vec3(uv, 1.0));
+    c += vec4(texture(shadow_map, vec3(uv, 0.5))) + texture(cascades, vec3(uv, 2.0));
+    c += texelFetch(font, ivec2(0), 0) + vec4(vec2(textureSize(font, 0)), 0.0, 0.0);
+    o = c;
+}
+"""
+INVERSE = """#version 450
+layout(set = 0, binding = 0) uniform U { mat4 m; mat4 n; } u;
+layout(location = 0) in vec3 p;
+void main() { gl_Position = inverse(u.m) * vec4(p, 1.0) + vec4(inverse(mat3(u.n)) * p, 0.0); }
+"""
+EMBOSS = """#version 450
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, rgba8) uniform image2D img;
+void main() { ivec2 p = ivec2(gl_GlobalInvocationID.xy); imageStore(img, p, imageLoad(img, p) * 0.5); }
+"""
+SPEC = """#version 450
+layout(constant_id = 0) const int TAPS = 4;
+layout(constant_id = 1) const float GAIN = 0.5;
+layout(push_constant) uniform Push { vec4 tint; } pc;
+layout(location = 0) out vec4 o;
+void main() { float w[TAPS]; for (int i = 0; i < TAPS; i++) w[i] = float(i); o = vec4(w[TAPS - 1] * GAIN) * pc.tint; }
+"""
+OVERRIDE = """#version 450
+layout(constant_id = 7) const float GAIN = 1.5;
+layout(location = 0) out vec4 o;
+void main() { float g = GAIN; o = vec4(1.0, 1.0, 1.0, 1.0) * g; }    // a vec4(GAIN) constructor would be folded
+"""
+ARRAY = """#version 450
+layout(set = 0, binding = 0) uniform sampler2D layers[3];
+layout(location = 0) out vec4 o;
+void main() { o = texture(layers[1], vec2(0.5)); }
+"""
+
+
+def _tree(tmp_path, files):
+    for rel, text in files.items():
+        p = tmp_path / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(text)
+
+
+def _compile(tmp_path, *args, check=0):
+    return toonflect("compile", *args, "--out", tmp_path / "out",
+                     env={"TOONFLECT_CACHE_DIR": str(tmp_path / "cache")}, check=check)
+
+
+def _manifest(tmp_path):
+    return json.loads((tmp_path / "out" / "manifest.json").read_text())
+
+
+def test_combined_samplers_every_target_and_what_each_binds(tmp_path):
+    _tree(tmp_path, {"src/font.frag": FONT})
+    p = _compile(tmp_path, tmp_path / "src")
+    assert re.search(r"font\.frag +ok +ok +ok +ok +ok", p.stdout), p.stdout
+    m = _manifest(tmp_path)["shaders"]["font.frag"]
+    cs = {c["name"]: c for c in m["combined_samplers"]}
+    assert set(cs) == {"font", "env", "shadow_map", "cascades"}
+    font = cs["font"]
+    assert (font["set"], font["binding"], font["sampler_binding"]) == (0, 0, 100)
+    assert font["targets"]["spirv"] == {"set": 0, "binding": 0, "combined_image_sampler": "font", "kind": "combined_image_sampler"}
+    assert font["targets"]["wgsl"] == {"texture": {"group": 0, "binding": 0}, "sampler": {"group": 0, "binding": 100}}
+    assert font["targets"]["hlsl"]["texture"]["register"] == "t0"
+    assert font["targets"]["glsl300es"]["sampler_uniforms"][0]["name"]        # one combined uniform again
+    wgsl = (tmp_path / "out" / "wgsl" / "font.frag.wgsl").read_text()
+    assert re.search(r"@group\(0\) @binding\(100\)\s*var \w+: sampler;", wgsl)
+    assert re.search(r"@group\(0\) @binding\(102\)\s*var \w+: sampler_comparison;", wgsl)
+    assert "texture_cube<f32>" in wgsl and "texture_depth_2d" in wgsl and "texture_2d_array<f32>" in wgsl
+    # the shipped SPIR-V is glslang's: still one combined image sampler
+    assert (tmp_path / "out" / "spirv" / "font.frag.spv").read_bytes()[:4] == b"\x03\x02\x23\x07"
+    # a sampler landing on a used binding is refused with the fix, not silently aliased
+    p = _compile(tmp_path, tmp_path / "src", "--sampler-binding-offset", "1", check=1)
+    assert "its split sampler would take binding 1, which 'env' uses" in p.stdout
+
+
+def test_per_target_results_never_all_or_nothing_and_never_empty(tmp_path):
+    _tree(tmp_path, {"t/gbuffer.vert": INVERSE, "t/emboss.comp": EMBOSS, "t/layers.frag": ARRAY})
+    p = _compile(tmp_path, tmp_path / "t", "--json", check=1)
+    rep = json.loads(p.stdout)
+    st = {k: {t: v["status"] for t, v in s["targets"].items()} for k, s in rep["stages"].items()}
+    # inverse(): HLSL via the generated helper
+    assert st["gbuffer.vert"] == dict.fromkeys(rep["targets"], "ok")
+    m = _manifest(tmp_path)["shaders"]
+    assert m["gbuffer.vert"]["targets"]["hlsl"]["gap_fills"] == ["inverse"]
+    assert "toonflect_inverse" in (tmp_path / "out" / "hlsl" / "gbuffer.vert.hlsl").read_text()
+    assert "toonflect_inverse" not in (tmp_path / "out" / "glsl310es" / "gbuffer.vert.glsl").read_text()
+    # rgba8 read-write image: ES 3.10 cannot, the rest can
+    assert st["emboss.comp"] == {"spirv": "ok", "wgsl": "ok", "hlsl": "ok", "glsl300es": "unsupported", "glsl310es": "unsupported"}
+    reasons = {t: v.get("reason") for t, v in rep["stages"]["emboss.comp"]["targets"].items()}
+    assert reasons["glsl300es"] == "glsl300es: GLSL ES 3.00 has no compute shaders"
+    assert reasons["glsl310es"].startswith("glsl310es: read-write image 'img' has format Rgba8Unorm") and "r32f" in reasons["glsl310es"]
+    # arrays of combined samplers: SPIR-V only, each other target says why
+    lay = rep["stages"]["layers.frag"]["targets"]
+    assert lay["spirv"]["status"] == "ok"
+    assert "binding_array extension" in lay["wgsl"]["reason"] and lay["wgsl"]["reason"].startswith("wgsl: ")
+    assert "naga 30's GLSL writer" in lay["glsl310es"]["reason"]
+    for s in rep["stages"].values():
+        for t, v in s["targets"].items():
+            assert v["status"] == "ok" or (v.get("reason") or v.get("message") or "").strip(), (t, v)
+    assert (tmp_path / "out" / "wgsl" / "emboss.comp.wgsl").exists()
+    assert not (tmp_path / "out" / "glsl310es" / "emboss.comp.glsl").exists()
+
+
+def test_require_decides_the_exit_code(tmp_path):
+    _tree(tmp_path, {"t/emboss.comp": EMBOSS})
+    p = _compile(tmp_path, tmp_path / "t", check=1)
+    assert "toonflect: error: 2 stage x target pair(s) of required targets" in p.stderr
+    _compile(tmp_path, tmp_path / "t", "--require", "spirv,wgsl,hlsl", check=0)
+    p = _compile(tmp_path, tmp_path / "t", "--require", "spirv,metal", check=2)
+    assert "unknown target 'metal'" in p.stderr
+    p = _compile(tmp_path, tmp_path / "t", "--targets", "spirv", "--require", "wgsl", check=2)
+    assert "not among the targets compiled" in p.stderr
+
+
+def test_spec_constants_folded_or_kept_as_overrides_and_push_constants_recorded(tmp_path):
+    _tree(tmp_path, {"t/spec.frag": SPEC, "t/gain.frag": OVERRIDE})
+    _compile(tmp_path, tmp_path / "t")
+    m = _manifest(tmp_path)["shaders"]
+    taps, gain = m["spec.frag"]["spec_constants"]
+    assert (taps["id"], taps["name"], taps["type"], taps["default"]) == (0, "TAPS", "i32", 4)
+    assert taps["targets"]["spirv"] == {"specializable": True, "constant_id": 0}
+    assert taps["targets"]["wgsl"] == {"folded": 4} and gain["targets"]["hlsl"] == {"folded": 0.5}
+    assert m["spec.frag"]["targets"]["hlsl"]["bindings"]["push_constants"]["register"] == "b0"
+    assert m["spec.frag"]["targets"]["glsl300es"]["push_constant"]
+    (only,) = m["gain.frag"]["spec_constants"]
+    assert only["targets"]["wgsl"] == {"override": True, "id": 7}
+    assert re.search(r"@id\(7\) override \w+: f32 = 1\.5", (tmp_path / "out" / "wgsl" / "gain.frag.wgsl").read_text())
+    assert "1.5" in (tmp_path / "out" / "hlsl" / "gain.frag.hlsl").read_text()
+
+
+def test_tree_layout_same_names_skipped_stages_and_includes(tmp_path):
+    frag = ('#version 450\n#extension GL_GOOGLE_include_directive : require\n#include "common.glsl"\n'
+            '#if 0\n#include "never_there.glsl"\n#endif\n#ifdef WITH_EXTRA\n#include "extra.glsl"\n#endif\n'
+            'layout(location = 0) out vec4 o;\nvoid main() { o = vec4(VALUE); }\n')
+    _tree(tmp_path, {
+        "shaders/pbr/base.frag": frag,
+        "shaders/pbr/common.glsl": "#define VALUE 1.0\n",          # next to the file: found first
+        "shaders/ui/base.frag": frag,
+        "inc/common.glsl": "#define VALUE 2.0\n",
+        "shaders/fx/smoke.geom": "#version 450\n",
+    })
+    p = _compile(tmp_path, "-I", tmp_path / "inc", tmp_path / "shaders")
+    assert (tmp_path / "out" / "wgsl" / "pbr" / "base.frag.wgsl").exists()
+    assert (tmp_path / "out" / "hlsl" / "ui" / "base.frag.hlsl").exists()
+    assert "skipped" in p.stdout and "smoke.geom: geometry stages" in p.stdout
+    m = _manifest(tmp_path)
+    assert m["shaders"]["pbr/base.frag"]["includes"][0].endswith("shaders/pbr/common.glsl")
+    assert m["shaders"]["ui/base.frag"]["includes"][0].endswith("inc/common.glsl")
+    assert "1.0" in (tmp_path / "out" / "glsl310es" / "pbr" / "base.frag.glsl").read_text()
+    assert "2.0" in (tmp_path / "out" / "glsl310es" / "ui" / "base.frag.glsl").read_text()
+    # an active include that is missing is still an error at its line
+    p = _compile(tmp_path, "-I", tmp_path / "inc", "-D", "WITH_EXTRA", tmp_path / "shaders", check=1)
+    assert re.search(r"shaders/pbr/base\.frag:8:\d+: error: cannot find include 'extra\.glsl'", p.stderr), p.stderr
+    # two inputs with the same relative path are refused, naming both
+    p = _compile(tmp_path, tmp_path / "shaders" / "pbr", tmp_path / "shaders" / "ui", check=2)
+    assert "pbr/base.frag" in p.stderr and "ui/base.frag" in p.stderr and "common folder" in p.stderr
+
+
+def test_outputs_are_deterministic_and_stale_files_removed(tmp_path):
+    _tree(tmp_path, {"t/a/gain.frag": OVERRIDE, "t/b/font.frag": FONT})
+    _compile(tmp_path, tmp_path / "t")
+    first = {q.relative_to(tmp_path / "out"): q.read_bytes() for q in (tmp_path / "out").rglob("*") if q.is_file()}
+    (tmp_path / "t" / "b" / "font.frag").unlink()
+    import shutil
+    shutil.rmtree(tmp_path / "cache")
+    _tree(tmp_path, {"t/b/font.frag": FONT})
+    _compile(tmp_path, tmp_path / "t")
+    again = {q.relative_to(tmp_path / "out"): q.read_bytes() for q in (tmp_path / "out").rglob("*") if q.is_file()}
+    assert again == first
+    (tmp_path / "t" / "b" / "font.frag").unlink()
+    _compile(tmp_path, tmp_path / "t")
+    assert not (tmp_path / "out" / "wgsl" / "b" / "font.frag.wgsl").exists()
