@@ -590,6 +590,17 @@ fn glsl_es_limit(m: &Module, version: u16, stage: Stage) -> Option<String> {
                     "glsl{version}es: arrays of textures or samplers ('{name}') are not supported by naga 30's GLSL writer"
                 ))
             }
+            TypeInner::Image { class: ImageClass::Storage { format, .. }, .. }
+                if !matches!(format, naga::StorageFormat::Rgba32Float | naga::StorageFormat::Rgba16Float | naga::StorageFormat::R32Float
+                    | naga::StorageFormat::Rgba8Unorm | naga::StorageFormat::Rgba8Snorm | naga::StorageFormat::Rgba32Sint
+                    | naga::StorageFormat::Rgba16Sint | naga::StorageFormat::Rgba8Sint | naga::StorageFormat::R32Sint
+                    | naga::StorageFormat::Rgba32Uint | naga::StorageFormat::Rgba16Uint | naga::StorageFormat::Rgba8Uint
+                    | naga::StorageFormat::R32Uint) =>
+            {
+                return Some(format!(
+                    "glsl{version}es: storage image '{name}' has format {format:?}, which GLSL ES 3.10 images cannot have (naga would need GL_NV_image_formats)"
+                ))
+            }
             TypeInner::Image { class: ImageClass::Storage { format, access }, .. }
                 if access.contains(StorageAccess::LOAD | StorageAccess::STORE)
                     && !matches!(format, naga::StorageFormat::R32Float | naga::StorageFormat::R32Sint | naga::StorageFormat::R32Uint) =>
@@ -671,6 +682,9 @@ pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
                 let reason = match (&e, stage) {
                     (glsl::Error::MissingFeatures(_), Stage::Comp) if version < 310 => {
                         format!("GLSL ES {version} has no compute shaders ({msg})")
+                    }
+                    (glsl::Error::MissingFeatures(f), _) if version < 310 && f.contains(glsl::Features::BUFFER_STORAGE) => {
+                        format!("glsl300es: GLSL ES 3.00 has no storage buffers ({msg})")
                     }
                     _ => msg.clone(),
                 };
