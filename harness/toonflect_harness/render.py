@@ -59,13 +59,16 @@ class SceneRun:
 
 
 def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
-                 validation: bool = False, pack: Path = TARGETS, pool=None, log=print,
-                 device: str | None = None, readback: list[str] | tuple = ()) -> SceneRun:
-    """`readback`: textures every frame reads back besides its output (FrameScript
+                 radius: str | None = None, validation: bool = False, pack: Path = TARGETS, pool=None,
+                 log=print, device: str | None = None, readback: list[str] | tuple = ()) -> SceneRun:
+    """`skip` and `radius` go to `planner.decide` (`radius`: force the outline search radius
+    variant, a name from techniques/outline.py RADII; None: the planner's choice, the widest
+    with skip=False).
+    `readback`: textures every frame reads back besides its output (FrameScript
     "readback", docs/framescript.md); the arrays land in `run.readbacks[runtime]` for the
     runtimes that read them back (the Vulkan ones), `[]` for the others."""
     scene = resolve_scene(spec)
-    plan = planner.decide(scene, skip=skip)
+    plan = planner.decide(scene, skip=skip, radius=radius)
     emitted = planner.emit(plan, planner.Manifest(pack))
     if readback:
         for frame in emitted.script["frames"]:
