@@ -590,7 +590,7 @@ def _build(data: dict, path: Path, where: str) -> Scene:
     if fov_x >= MAX_FOV_X_DEG:
         most = 2.0 * math.degrees(math.atan(math.tan(math.radians(MAX_FOV_X_DEG) / 2.0) * h / w))
         errors.append(f"camera.fov_y_deg: {cam_d['fov_y_deg']} with a {w} x {h} image gives a horizontal field of "
-                      f"view of {fov_x:.2f} degrees, where every object is a sliver; it must be below "
+                      f"view of {fov_x:.2f} degrees, at which objects shrink to slivers; it must be below "
                       f"{MAX_FOV_X_DEG:g} (at this size: fov_y_deg < {most:.3g})")
     key_defaults = _defaults("camera_key")
     ckeys = [{**key_defaults, **k} for k in cam_d["keys"]]

@@ -95,11 +95,11 @@ class Param:
                 fail(f"one of {', '.join(repr(c) for c in self.choices)}")
             return v
         if self.kind == "ramp":
-            if v not in scene.ramps:
+            if not isinstance(v, str) or v not in scene.ramps:
                 raise PlanError(f"{at}: no ramp named {v!r} (ramps: {', '.join(scene.ramps) or 'none'})")
             return v
         if self.kind == "texture":
-            if v not in scene.textures:
+            if not isinstance(v, str) or v not in scene.textures:
                 raise PlanError(f"{at}: no texture named {v!r} (textures: {', '.join(scene.textures) or 'none'})")
             return v
         raise AssertionError(self.kind)
