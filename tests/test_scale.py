@@ -13,7 +13,9 @@ The fix is a located error for a horizontal field of view of 179 degrees or more
   coverage of the reference equal to the analytic one, and its outline (width 2) present;
 - 16384 x 16384, the largest size the schema allows: planned and emitted (a script with
   every frame-sized target at that size); not rendered in the suite (a 1 GiB colour target
-  and 2 GiB of ids on a CPU rasteriser), see bench/bench_scale.py for the large renders.
+  and 2 GiB of ids on a CPU rasteriser), see bench/bench_scale.py for the large renders;
+- compare.compare, which streams FLIP strip by strip for bounded memory, gives the values of
+  one whole-image FLIP call.
 """
 from __future__ import annotations
 
@@ -99,3 +101,27 @@ def test_largest_size_plans(tmp_path):
     sized = [n for n, t in em.script["textures"].items() if t["render_target"]]
     assert sized and all((em.script["textures"][n]["width"], em.script["textures"][n]["height"]) == (w, h)
                          for n in sized)
+
+
+def test_strip_comparison_equals_the_whole_image():
+    """compare.compare streams FLIP in strips with a halo: the same per-pixel values as one
+    call on the whole image (so the same 99th percentile), on an image taller than a few
+    strips; the mean differs from FLIP's own only by its float32 summation."""
+    import flip_evaluator as flip
+    from toonflect_harness import compare
+    rng = np.random.default_rng(5)
+    h, w = 2 * compare.STRIP + 77, 96
+    a = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)
+    b = np.clip(a.astype(int) + rng.integers(-9, 10, a.shape), 0, 255).astype(np.uint8)
+    c = compare.compare(a, b, 2, want_map=True)
+    e, mean, _ = flip.evaluate(a[..., :3].astype(np.float32) / 255, b[..., :3].astype(np.float32) / 255, "LDR",
+                               applyMagma=False)
+    e = np.asarray(e).reshape(h, w)
+    assert c.flip_p99 == float(np.percentile(e, 99))
+    assert c.flip_mean == pytest.approx(float(e.mean(dtype=np.float64)), rel=1e-12)
+    assert c.flip_mean == pytest.approx(mean, rel=1e-4)
+    cmap, _, _ = flip.evaluate(a[..., :3].astype(np.float32) / 255, b[..., :3].astype(np.float32) / 255, "LDR",
+                               applyMagma=True, computeMeanError=False)
+    assert np.array_equal(c.error_map, np.clip(np.asarray(cmap) * 255 + 0.5, 0, 255).astype(np.uint8))
+    d = np.abs(a[..., :3].astype(int) - b[..., :3].astype(int)).max(-1)
+    assert (c.max_abs, c.frac_over) == (int(d.max()), float((d > 2).mean()))

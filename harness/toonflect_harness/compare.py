@@ -5,6 +5,13 @@ Thresholds are data (`tests/golden/thresholds.toml`): a `[default.reference]` an
 `[default.golden]` table, overridden per scene and runtime under
 `[scene."<scene>".runtime."<runtime>".reference|golden]`. A comparison passes when every
 metric is within its threshold. Images are read and written with OpenImageIO.
+
+Memory: `compare` streams the images in strips of `STRIP` rows (each with `HALO` rows of
+context above and below, more than FLIP's widest filter at its default 67 pixels per degree,
+so every strip's FLIP values equal the whole image's; tests/test_scale.py checks it). What
+it holds besides the two uint8 images is one float32 FLIP value per pixel (for the 99th
+percentile) and, with `want_map`, the uint8 colour map: about 4 + 3 bytes a pixel, instead
+of float copies of both images and FLIP's working buffers for the whole frame.
 """
 from __future__ import annotations
 
@@ -23,7 +30,7 @@ class Comparison:
     frac_over: float
     flip_mean: float
     flip_p99: float
-    error_map: np.ndarray | None = None       # H x W x 3 float, magma-coloured FLIP map
+    error_map: np.ndarray | None = None       # H x W x 3 uint8, magma-coloured FLIP map
 
     def metrics(self) -> dict:
         return {m: getattr(self, m) for m in METRICS}
@@ -32,24 +39,45 @@ class Comparison:
         return [f"{m} {getattr(self, m):.6g} > {limits[m]:.6g}" for m in METRICS if getattr(self, m) > limits[m]]
 
 
+STRIP = 256               # rows per strip
+HALO = 32                 # rows of context each side of a strip (FLIP's filters reach 16 at most)
+
+
+def _strips(h: int):
+    for y0 in range(0, h, STRIP):
+        y1 = min(h, y0 + STRIP)
+        yield y0, y1, max(0, y0 - HALO), min(h, y1 + HALO)
+
+
 def compare(ref: np.ndarray, test: np.ndarray, pixel_threshold: int = 2, want_map: bool = False) -> Comparison:
+    """Metrics of `test` against `ref` (H x W x 3 or 4 uint8; alpha ignored), strip by strip.
+    `want_map`: also the magma-coloured FLIP map, H x W x 3 uint8 (zeros for identical images)."""
     if ref.shape != test.shape:
         raise ValueError(f"image sizes differ: {ref.shape} vs {test.shape}")
-    d = np.abs(ref.astype(np.int16) - test.astype(np.int16))[..., :3]
-    max_abs = int(d.max()) if d.size else 0
-    frac = float((d.max(axis=-1) > pixel_threshold).mean())
+    h, w = ref.shape[:2]
+    max_abs, over = 0, 0
+    for y0, y1, _, _ in _strips(h):
+        d = np.abs(ref[y0:y1, :, :3].astype(np.int16) - test[y0:y1, :, :3].astype(np.int16)).max(axis=-1)
+        if d.size:
+            max_abs = max(max_abs, int(d.max()))
+            over += int((d > pixel_threshold).sum())
+    frac = over / (h * w) if h * w else 0.0
+    cmap = np.zeros((h, w, 3), np.uint8) if want_map else None
     if max_abs == 0:      # FLIP of identical images is 0; skip its cost
-        return Comparison(0, 0.0, 0.0, 0.0, np.zeros(ref.shape[:2] + (3,), np.float32) if want_map else None)
+        return Comparison(0, 0.0, 0.0, 0.0, cmap)
     import flip_evaluator as flip
-    r = ref[..., :3].astype(np.float32) / 255.0
-    t = test[..., :3].astype(np.float32) / 255.0
-    emap, mean, _ = flip.evaluate(r, t, "LDR", applyMagma=False)
-    emap = np.asarray(emap).reshape(ref.shape[:2])
-    cmap = None
-    if want_map:
-        cmap, _, _ = flip.evaluate(r, t, "LDR", applyMagma=True, computeMeanError=False)
-        cmap = np.asarray(cmap, dtype=np.float32)
-    return Comparison(max_abs, frac, float(mean), float(np.percentile(emap, 99)), cmap)
+    emap = np.empty((h, w), np.float32)
+    for y0, y1, a, b in _strips(h):
+        r = ref[a:b, :, :3].astype(np.float32) / 255.0
+        t = test[a:b, :, :3].astype(np.float32) / 255.0
+        e, _, _ = flip.evaluate(r, t, "LDR", applyMagma=False, computeMeanError=False)
+        emap[y0:y1] = np.asarray(e).reshape(b - a, w)[y0 - a:y1 - a]
+        if want_map:
+            c, _, _ = flip.evaluate(r, t, "LDR", applyMagma=True, computeMeanError=False)
+            c = np.asarray(c, dtype=np.float32).reshape(b - a, w, 3)[y0 - a:y1 - a]
+            cmap[y0:y1] = np.clip(c * 255.0 + 0.5, 0, 255).astype(np.uint8)
+    mean = float(emap.mean(dtype=np.float64))
+    return Comparison(max_abs, frac, mean, float(np.percentile(emap, 99)), cmap)
 
 
 def read_png(path: Path) -> np.ndarray:
