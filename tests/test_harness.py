@@ -99,7 +99,7 @@ def test_planner_skips_what_the_image_does_not_need():
     full = planner.decide(resolve_scene("planar-mirror"), skip=False)
     assert any("reflect.back_mirror.shade" in [p.name for p in f.passes] for f in full.frames)
     tb = planner.decide(resolve_scene("toon-basics"))
-    assert tb.radius_variant == "r4" and planner.decide(resolve_scene("toon-basics"), skip=False).radius_variant == "r8"
+    assert tb.radius_variant == "r4" and planner.decide(resolve_scene("toon-basics"), skip=False).radius_variant == "r32"
 
 
 def test_no_outline_scene_runs_no_outline_pass(tmp_path):
@@ -156,7 +156,8 @@ def test_render_writes_frames_and_timings(tmp_path):
         assert sorted(p.name for p in (tmp_path / "toon-basics" / rt).glob("*.png")) == ["000.png", "001.png"]
         t = json.loads((tmp_path / "toon-basics" / rt / "timings.json").read_text())
         assert t["pipeline_create_ms"] > 0 and len(t["frames"]) == 2
-        assert [p["name"] for p in t["frames"][0]["passes"]] == ["shade", "outline_dilate", "outline_composite"]
+        assert [p["name"] for p in t["frames"][0]["passes"]] == ["shade", "outline_sep_row", "outline_sep_column",
+                                                                 "outline_composite"]       # r4: the separable search
     vk = json.loads((tmp_path / "toon-basics" / "vulkan-spirv" / "timings.json").read_text())
     assert all(p["gpu_ms"] is not None and p["gpu_ms"] >= 0 for p in vk["frames"][0]["passes"])
 
@@ -165,7 +166,7 @@ def test_render_writes_frames_and_timings(tmp_path):
     (lambda s: s.replace('technique = "mirror"', 'technique = "chrome"'), "unknown technique 'chrome'"),
     (lambda s: s.replace("streak_weight = 0.6", "streak_wieght = 0.6"), "params.streak_wieght: unknown parameter"),
     (lambda s: s.replace('streaks = "streaks"', 'streaks = "stripes"'), "no texture named 'stripes'"),
-    (lambda s: s.replace("outline_width = 2}", "outline_width = 99}", 1), "outline_width: expected an integer in 0..8 (outline width in pixels"),
+    (lambda s: s.replace("outline_width = 2}", "outline_width = 99}", 1), "outline_width: expected an integer in 0..32 (outline width in pixels"),
     (lambda s: s.replace("frames = 3", "frames = \"3\""), "frames"),
 ])
 def test_bad_scene_is_a_clear_error(tmp_path, edit, msg):

@@ -58,7 +58,7 @@ def test_no_outline_passes_inside_the_water_reflection():
             names = [n.name for n in f.passes]
             assert "reflect.pond.shade" in names
             assert not any(n.startswith("reflect.pond.outline") for n in names), names
-            assert "outline_dilate" in names          # the main view has its outlines
+            assert "outline_composite" in names       # the main view has its outlines
 
 
 def test_the_shadow_wobbles_while_the_objects_stand_still(water):

@@ -306,8 +306,8 @@ def test_features_select_variants_and_report_skipped(tmp_path):
     assert list(m["techniques"]["water"]["variants"]) == ["outline-on"]
     assert sorted(m["techniques"]["reflect_transmit"]["variants"]) == ["outline-on_shape-curved", "outline-on_shape-planar"]
     assert list(m["techniques"]["transparent"]["variants"]) == ["default"]      # no features: never filtered
-    # toon, outline, mirror, curved_mirror, water, reflect_transmit
-    assert rep["variants_skipped"] == 1 + 2 + 2 + 1 + 1 + 2
+    # toon, outline (r4, r8, r16, r32), mirror, curved_mirror, water, reflect_transmit
+    assert rep["variants_skipped"] == 1 + 4 + 2 + 1 + 1 + 2
 
 
 def test_scene_builds_only_the_variants_it_uses(tmp_path):

@@ -63,13 +63,17 @@ def register(cli):
     @click.option("--runtime", "runtime_specs", multiple=True, metavar="R", help="Runtime (default: all).")
     @click.option("--out", type=click.Path(path_type=Path), required=True)
     @click.option("--no-skip", is_flag=True, help="Run every pass and draw, even those the image does not need.")
+    @click.option("--outline", "outline", type=click.Choice(["exact", "fast", "dilate", "separable", "jfa"]), default=None,
+                  help="Outline search: exact (default: the cheapest exact one), fast (jump flooding: cost grows with "
+                       "log(width), may miss rare pixels), "
+                       "or one by name.")
     @click.option("--validation", is_flag=True, help="Enable API validation (Vulkan layers, GL debug output).")
     @click.option("--device", default=None, metavar="NAME",
                   help="Device/adapter name substring for the runtimes (default: lavapipe / llvmpipe).")
     @click.option("--pack", type=click.Path(path_type=Path, file_okay=False), default=None, metavar="DIR",
                   help="Compiled pack to render with (default: targets/; e.g. a `toonflect build --out DIR`).")
     @_scene_errors
-    def render(scenes, runtime_specs, out, no_skip, validation, device, pack):
+    def render(scenes, runtime_specs, out, no_skip, outline, validation, device, pack):
         """Render scenes to DIR/<scene>/<runtime>/<frame>.png with per-pass timings."""
         from toonflect.native import NativePool
         from toonflect.paths import TARGETS
@@ -77,7 +81,8 @@ def register(cli):
         failed = False
         pool = NativePool()            # shared by every scene's round trips
         for spec in _scenes(scenes):
-            run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, validation=validation,
+            run = render_scene(spec, _runtimes(runtime_specs), out, skip=not no_skip, outline=outline,
+                               validation=validation,
                                log=lambda m: click.echo(m, err=True), device=device, pool=pool,
                                pack=pack or TARGETS)
             sk = sum(len(f["skipped"]) for f in run.plan_summary["frames"])
@@ -103,17 +108,22 @@ def register(cli):
     @click.option("--bless", is_flag=True, help="Write the rendered images as the new goldens.")
     @click.option("--validation/--no-validation", default=False, help="Enable API validation.")
     @click.option("--no-skip", is_flag=True, help="Render with every pass and draw.")
+    @click.option("--outline", "outline", type=click.Choice(["exact", "fast", "dilate", "separable", "jfa"]), default=None,
+                  help="Outline search: exact (default: the cheapest exact one), fast (jump flooding: cost grows with "
+                       "log(width), may miss rare pixels), "
+                       "or one by name.")
     @click.option("--golden-dir", type=click.Path(path_type=Path), default=None, help="Goldens (default: tests/golden).")
     @click.option("--report", "report_dir", type=click.Path(path_type=Path), default=None,
                   help="Report folder (default: build/report).")
     @_scene_errors
-    def verify(scenes, runtime_specs, bless, validation, no_skip, golden_dir, report_dir):
+    def verify(scenes, runtime_specs, bless, validation, no_skip, outline, golden_dir, report_dir):
         """Render, compare with the reference runtime and the goldens, write build/report/index.html."""
         from .render import verify as run_verify
         from toonflect.paths import BUILD, GOLDEN
         report_dir = report_dir or BUILD / "report"
         ok, checks = run_verify(_scenes(scenes), _runtimes(runtime_specs), bless=bless, validation=validation,
-                                skip=not no_skip, golden_dir=golden_dir or GOLDEN, report_dir=report_dir,
+                                skip=not no_skip, outline=outline, golden_dir=golden_dir or GOLDEN,
+                                report_dir=report_dir,
                                 out=report_dir.parent / (report_dir.name + "-render"),
                                 log=lambda m: click.echo(m, err=True))
         bad = [c for c in checks if c.failures]

@@ -1,7 +1,7 @@
 """The frame planner: a scene in, a FrameScript (docs/framescript.md) out, through a frame graph.
 
 Contract
-- `decide(scene, skip=True, radius=None)` checks every object's params against its
+- `decide(scene, skip=True, **options)` checks every object's params against its
   technique's declaration, lets each technique make its plan-wide choices, and builds one
   frame graph (graph.py) per frame:
   - the main view (the scene camera into `color`, the frame's output) and every view a
@@ -14,7 +14,8 @@ Contract
   - then the graph orders the passes and culls every pass whose outputs nothing kept reads.
   With `skip=False` (`--no-skip`) nothing is culled and techniques take their widest
   choices; both give the same image, pixel for pixel (tests).
-  `radius` forces the outline search radius (passed to the techniques as an option).
+  `options` (keyword arguments, None meaning "not given") are passed to the techniques,
+  which read their own: e.g. `radius` and the search of the outline technique.
 - `emit(plan, manifest)` asks each kept pass for its FrameScript pass; uniform blocks are
   packed from the manifest's member offsets.
 - The summary (`plan.json`) lists per frame the passes run, the draws and passes skipped
@@ -117,9 +118,9 @@ class Plan:
         return out
 
 
-def decide(scene: Scene, skip: bool = True, radius: str | None = None) -> Plan:
+def decide(scene: Scene, skip: bool = True, **options) -> Plan:
     params = check_params(scene)
-    ctx = PlanContext(scene, params, skip, {"radius": radius})
+    ctx = PlanContext(scene, params, skip, dict(options))
     for t in techniques.REGISTRY.values():
         t.choose(ctx)
     frames = []

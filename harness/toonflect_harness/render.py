@@ -59,16 +59,18 @@ class SceneRun:
 
 
 def render_scene(spec: str, runtime_names: list[str], out: Path, *, skip: bool = True,
-                 radius: str | None = None, validation: bool = False, pack: Path = TARGETS, pool=None,
+                 radius: str | None = None, outline: str | None = None, validation: bool = False,
+                 pack: Path = TARGETS, pool=None,
                  log=print, device: str | None = None, readback: list[str] | tuple = ()) -> SceneRun:
-    """`skip` and `radius` go to `planner.decide` (`radius`: force the outline search radius
-    variant, a name from techniques/outline.py RADII; None: the planner's choice, the widest
-    with skip=False).
+    """`skip`, `radius` and `outline` go to `planner.decide` (`radius`: force the outline
+    search radius variant, a name from techniques/outline.py RADII; None: the planner's
+    choice, the widest with skip=False; `outline`: the outline search, "exact" (default),
+    "fast" or a search by name).
     `readback`: textures every frame reads back besides its output (FrameScript
     "readback", docs/framescript.md); the arrays land in `run.readbacks[runtime]` for the
     runtimes that read them back (the Vulkan ones), `[]` for the others."""
     scene = resolve_scene(spec)
-    plan = planner.decide(scene, skip=skip, radius=radius)
+    plan = planner.decide(scene, skip=skip, radius=radius, outline=outline)
     emitted = planner.emit(plan, planner.Manifest(pack))
     if readback:
         for frame in emitted.script["frames"]:
@@ -164,13 +166,13 @@ class Check:
 
 def verify(scene_specs: list[str], runtime_names: list[str], *, bless: bool = False, out: Path = BUILD / "render",
            report_dir: Path = BUILD / "report", golden_dir: Path = GOLDEN, skip: bool = True,
-           validation: bool = False, log=print) -> tuple[bool, list[Check]]:
+           validation: bool = False, log=print, outline: str | None = None) -> tuple[bool, list[Check]]:
     with out_lock(Path(report_dir).parent, log, name=f".{Path(report_dir).name}.lock"):
         return _verify(scene_specs, runtime_names, bless=bless, out=out, report_dir=Path(report_dir),
-                       golden_dir=golden_dir, skip=skip, validation=validation, log=log)
+                       golden_dir=golden_dir, skip=skip, validation=validation, log=log, outline=outline)
 
 
-def _verify(scene_specs, runtime_names, *, bless, out, report_dir, golden_dir, skip, validation, log):
+def _verify(scene_specs, runtime_names, *, bless, out, report_dir, golden_dir, skip, validation, log, outline):
     th = cmp.load_thresholds(golden_dir / "thresholds.toml")
     checks: list[Check] = []
     runs: list[SceneRun] = []
@@ -184,7 +186,7 @@ def _verify(scene_specs, runtime_names, *, bless, out, report_dir, golden_dir, s
     pool = NativePool()        # one pool for every scene's round trips (processes start on a cache miss only)
     for spec in scene_specs:
         log(f"{spec}: rendering on {len(names)} runtimes")
-        run = render_scene(spec, names, out, skip=skip, validation=validation, log=log, pool=pool)
+        run = render_scene(spec, names, out, skip=skip, outline=outline, validation=validation, log=log, pool=pool)
         runs.append(run)
         checks += _scene_checks(run, runtime_names, th, report_dir, golden_dir, bless)
     pool.close()               # (on an exception NativePool.__del__ closes it)

@@ -14,8 +14,8 @@ from ..emit import pack
 from ..technique import Param
 
 # Declared by every technique whose objects take part in outlining (the outline technique
-# reads `outline_width`); 8 is the widest search radius variant of shaders/outline/.
-OUTLINE_WIDTH = Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, 8)
+# reads `outline_width`); 32 is the widest search radius variant of shaders/outline/.
+OUTLINE_WIDTH = Param("outline_width", "int", 0, "outline width in pixels (0: none)", 0, 32)
 # Declared by every reflector: the size of its reflection texture.
 REFLECTION_SCALE = Param("reflection_scale", "float", 1.0, "resolution of the reflection texture, relative to the frame",
                          0.05, 1.0)

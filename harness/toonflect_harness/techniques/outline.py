@@ -2,11 +2,18 @@
 
 A post technique: on every view that allows outlines and draws something with
 `outline_width > 0` (any technique may declare that param), it adds the G-buffer target
-`ids` (rg32uint: object id, width) to the view's shade pass, then two full-screen passes:
-`outline_dilate` (ids -> mask, the dilation filter) and `outline_composite` (mask blended
-over the view's colour). The search radius variant (r2, r4, r8) is the smallest that covers
-the widest outline in the scene (r8 with --no-skip), or the one forced by the `radius`
-option.
+`ids` (rg32uint: object id, width) to the view's shade pass, then the search for outline
+pixels (ids -> mask) and `outline_composite` (mask blended over the view's colour). The
+search radius R (variants r2 .. r32) is the smallest that covers the widest outline in the
+scene (the widest with --no-skip), or the one forced by the `radius` option. Searches:
+- `dilate`: the (2R+1)^2 brute-force dilation, the reference (include/outline_dilate.glsl);
+- `separable`: exact, two passes of 2R+1 taps (`outline_sep_row`, `outline_sep_column`;
+  include/outline_separable.glsl): the same mask pixel for pixel;
+- `jfa`: jump flooding (include/outline_jfa.glsl), passes `outline_jfa<i>` of 9 taps with
+  steps 2^k .. 1 then JFA_EXTRA, ping-ponging two rg32uint textures of candidates, the last
+  writing the mask: cost grows with log R; approximate (rare missed pixels, measured).
+The `outline` option picks: "exact" (default): `dilate` below SEPARABLE_FROM, `separable`
+from it (chosen by measurement: docs/figures/outline.md); "fast": `jfa`; or a search by name.
 """
 from __future__ import annotations
 
@@ -14,9 +21,26 @@ from ..emit import ALPHA_BLEND, pack
 from ..graph import Node
 from ..technique import PlanError, Post, Target, Technique
 
-RADII = {"r2": 2, "r4": 4, "r8": 8}
-WIDEST = "r8"
+RADII = {"r2": 2, "r4": 4, "r8": 8, "r16": 16, "r32": 32}
+WIDEST = "r32"
 COLOR = (0.0, 0.0, 0.0, 1.0)
+SEARCHES = ("dilate", "separable", "jfa")
+SEPARABLE_FROM = 4        # radius from which the separable search is faster than the dilation
+
+
+JFA_EXTRA = ()            # steps after the halving ones (e.g. (1,): "JFA+1"; measured: it does not repair the misses)
+
+
+def jfa_steps(radius: int) -> list[int]:
+    """Jump distances 2^k, ..., 2, 1 whose sum 2^(k+1) - 1 reaches `radius` (>= 1), then JFA_EXTRA."""
+    k = 1
+    while 2 * k - 1 < radius:
+        k *= 2
+    out = []
+    while k >= 1:
+        out.append(k)
+        k //= 2
+    return out + list(JFA_EXTRA)
 
 
 class Outline(Technique):
@@ -36,6 +60,12 @@ class Outline(Technique):
         else:
             r = WIDEST
         ctx.choices["radius_variant"] = r
+        how = ctx.options.get("outline") or "exact"
+        if how not in ("exact", "fast", *SEARCHES):
+            raise PlanError(f"outline search {how!r}: not one of exact, fast, {', '.join(SEARCHES)}")
+        if how == "exact":
+            how = "separable" if RADII[r] >= SEPARABLE_FROM else "dilate"
+        ctx.choices["outline_search"] = "jfa" if how == "fast" else how
 
     def post(self, ctx, view, drawn):
         if not view.outlines:
@@ -63,11 +93,48 @@ class Outline(Technique):
                     "depth": None, "draws": [ec.fullscreen(pl, [
                         {"set": 0, "binding": 2, "kind": "texture", "resource": mask}])]}
 
+        radius = RADII[ctx.choices["radius_variant"]]
+
+        def search_pass(name: str, program: str, prev: str | None, out: str, step: int = 0):
+            def emit(ec, fi):
+                st = ec.manifest.stage(self.name, variant, f"outline_{program}.frag")
+                style = ec.static_buffer("outline.style", "uniform", pack(st, 0, 0, {"color": COLOR}))
+                first = int(prev is None)
+                block = ec.static_buffer(f"outline.search.{step}.{first}.{radius}", "uniform",
+                                         pack(st, 0, 4, {"search": [step, first, radius, 0]}))
+                fmt = "rgba8unorm" if out == mask else "rg32uint"
+                ec.target_texture(out, fmt, view.size)
+                pl = ec.pipeline(self.name, variant, program, [{"format": fmt}], False, depth=False)
+                return {"name": view.pass_name(name), "color": [{"texture": out, "clear": [0, 0, 0, 0]}],
+                        "depth": None, "draws": [ec.fullscreen(pl, [
+                            {"set": 0, "binding": 0, "kind": "uniform_buffer", "resource": style},
+                            {"set": 0, "binding": 1, "kind": "texture", "resource": ids},
+                            {"set": 0, "binding": 3, "kind": "texture", "resource": prev or ids},
+                            {"set": 0, "binding": 4, "kind": "uniform_buffer", "resource": block}])]}
+            return Node(view.pass_name(name), kind=f"outline_{program}", reads=(ids,) + ((prev,) if prev else ()),
+                        writes=(out,), emit=emit, info={"view": view.name, "uses": uses, "step": step})
+
+        def search():
+            how = ctx.choices["outline_search"]
+            if how == "dilate":
+                return [Node(view.pass_name("outline_dilate"), kind="outline_dilate", reads=(ids,), writes=(mask,),
+                             emit=dilate, info={"view": view.name, "uses": uses})]
+            ping = [ctx.sized("outline_rows", view.size), ctx.sized("outline_jump", view.size)]
+            if how == "separable":
+                return [search_pass("outline_sep_row", "sep_row", None, ping[0]),
+                        search_pass("outline_sep_column", "sep_column", ping[0], mask)]
+            steps = jfa_steps(radius)
+            out, prev = [], None
+            for i, step in enumerate(steps):
+                last = i == len(steps) - 1
+                dst = mask if last else ping[i % 2]
+                out.append(search_pass(f"outline_jfa{i}", "jfa_resolve" if last else "jfa_step", prev, dst, step))
+                prev = dst
+            return out
+
         def nodes():
-            return [Node(view.pass_name("outline_dilate"), kind="outline_dilate", reads=(ids,), writes=(mask,),
-                         emit=dilate, info={"view": view.name, "uses": uses}),
-                    Node(view.pass_name("outline_composite"), kind="outline_composite", reads=(mask,),
-                         modifies=(view.color,), emit=composite, info={"view": view.name, "uses": uses})]
+            return search() + [Node(view.pass_name("outline_composite"), kind="outline_composite", reads=(mask,),
+                                    modifies=(view.color,), emit=composite, info={"view": view.name, "uses": uses})]
         return Post([Target(ids, "rg32uint", [0, 0, 0, 0])], nodes)
 
 
