@@ -23,6 +23,9 @@ bench: setup
 	$(PY) bench/bench_render.py
 	@$(PY) -c 'import matplotlib' 2>/dev/null || $(PY) -m pip install -q --disable-pip-version-check matplotlib==3.11.2
 	$(PY) bench/bench_reflect.py
+	$(PY) bench/bench_type_v.py
+	$(PY) bench/bench_skip.py
+	$(PY) bench/bench_outline.py
 
 clean:
 	rm -rf build
