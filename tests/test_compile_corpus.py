@@ -1,14 +1,14 @@
 """tests/corpus/: 67 stages in the styles engines write, through `toonflect compile`: no
 pair is an error, and every pair that is not ok is "unsupported" with the reason expected
-here. The success rate is asserted as measured (93.1%, below the 95% goal: see
-docs/compiling-your-own.md for what the rest needs)."""
+here; the gap fills (inverse for HLSL, input attachments and struct varyings for naga's
+targets) are in the manifest. The table in the docs (bench/corpus_table.py) is current."""
 from __future__ import annotations
 
 import json
 import re
 from pathlib import Path
 
-from conftest import toonflect
+from conftest import ROOT, toonflect
 
 CORPUS = Path(__file__).parent / "corpus"
 NO_COMPUTE = r"^glsl300es: GLSL ES 3\.00 has no compute shaders$"
@@ -21,11 +21,8 @@ EXPECTED = {
     **{(s, "glsl300es"): NO_SSBO for s in ("instancing/ssbo_instances.vert", "particles/billboard.vert", "skinning/skinned.vert")},
     ("compute/emboss.comp", "glsl310es"): r"^glsl310es: read-write image 'img' has format Rgba8Unorm; GLSL ES allows read-write images only in r32f",
     ("pbr/brdf_lut.comp", "glsl310es"): r"^glsl310es: storage image 'lut' has format Rg16Float",
-    **{("deferred/light_volume.frag", t): rf"^{t}: naga 30 cannot read this SPIR-V: naga spv-in: unsupported image dimension"
-       for t in ("wgsl", "hlsl", "glsl300es", "glsl310es")},
-    **{("ui/imgui.frag", t): rf"^{t}: naga 30 cannot read this SPIR-V: .*Only numeric scalars and vectors are allowed"
-       for t in ("wgsl", "hlsl", "glsl300es", "glsl310es")},
 }
+NAGA_TARGETS = ("wgsl", "hlsl", "glsl300es", "glsl310es")
 
 
 def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
@@ -44,8 +41,23 @@ def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
     for k, pattern in EXPECTED.items():
         assert re.search(pattern, got[k]), (k, got[k])
     c = rep["counts"]
-    assert (c["ok"], c["unsupported"], c["error"]) == (312, 23, 0)
-    m = json.loads((tmp_path / "out" / "manifest.json").read_text())["shaders"]
+    assert (c["ok"], c["unsupported"], c["error"]) == (320, 15, 0)
+    assert c["ok"] / sum(c.values()) >= 0.95
+    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
+    m = manifest["shaders"]
     assert m["deferred/gbuffer.vert"]["targets"]["hlsl"]["gap_fills"] == ["inverse"]
+    for rel, fill in (("deferred/light_volume.frag", "subpass_input"), ("ui/imgui.frag", "struct_varyings"),
+                      ("ui/imgui.vert", "struct_varyings")):
+        assert "gap_fills" not in m[rel]["targets"]["spirv"]
+        assert all(m[rel]["targets"][t]["gap_fills"] == [fill] for t in NAGA_TARGETS), rel
     assert {c["name"] for c in m["shadow/cascades_cmp.frag"]["combined_samplers"]} == {"cascade_shadow"}
     assert m["ssao/ssao.frag"]["spec_constants"][0]["name"] == "KERNEL_SIZE"
+    # the docs' corpus table is this compile's (bench/corpus_table.py --check, without a second compile)
+    import importlib.util
+    import sys
+    spec = importlib.util.spec_from_file_location("corpus_table", ROOT / "bench" / "corpus_table.py")
+    ct = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ct)
+    sys.path.insert(0, str(ROOT / "toolchain"))
+    from toonflect import native
+    assert ct.stale(rep, manifest, native.versions()) == [], "run .venv/bin/python bench/corpus_table.py"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
 
 from conftest import toonflect
 
@@ -188,3 +189,72 @@ def test_outputs_are_deterministic_and_stale_files_removed(tmp_path):
     (tmp_path / "t" / "b" / "font.frag").unlink()
     _compile(tmp_path, tmp_path / "t")
     assert not (tmp_path / "out" / "wgsl" / "b" / "font.frag.wgsl").exists()
+
+
+SUBPASS = """#version 450
+layout(input_attachment_index = 0, set = 0, binding = 1) uniform subpassInput albedo;
+layout(input_attachment_index = 1, set = 0, binding = 2) uniform usubpassInput ids;
+layout(input_attachment_index = 2, set = 0, binding = 3) uniform subpassInputMS depth_ms;
+layout(location = 0) out vec4 o;
+void main() { o = subpassLoad(albedo) + vec4(subpassLoad(ids)) + subpassLoad(depth_ms, 2); }
+"""
+VARYING_VERT = """#version 450
+layout(location = 0) in vec2 pos;
+layout(location = 3) out struct { vec4 color; vec2 uv; } Out;
+layout(location = 5) out Extra { flat uint id; layout(location = 7) vec3 n; } extra;
+void main() { Out.color = vec4(pos, 0, 1); Out.uv = pos; extra.id = 9u; extra.n = vec3(pos, 1); gl_Position = vec4(pos, 0, 1); }
+"""
+VARYING_FRAG = """#version 450
+layout(location = 3) in struct { vec4 color; vec2 uv; } In;
+layout(location = 5) in Extra { flat uint id; layout(location = 7) vec3 n; } extra;
+layout(location = 0) out vec4 o;
+void main() { o = In.color * In.uv.x + vec4(extra.n, float(extra.id)); }
+"""
+VARYING_MATRIX = """#version 450
+layout(location = 0) in struct { mat2 m; } In;
+layout(location = 0) out vec4 o;
+void main() { o = vec4(In.m[0], In.m[1]); }
+"""
+
+
+def test_subpass_input_is_a_texel_fetch_at_the_fragment_for_every_naga_target(tmp_path):
+    _tree(tmp_path, {"src/subpass.frag": SUBPASS})
+    p = _compile(tmp_path, tmp_path / "src", "--require", "spirv,wgsl,hlsl,glsl310es")
+    assert re.search(r"subpass\.frag +ok +ok +ok +unsupported +ok", p.stdout), p.stdout
+    assert "glsl300es: multisampled texture 'depth_ms': GLSL ES 3.00 has no sampler2DMS" in p.stdout
+    m = _manifest(tmp_path)["shaders"]["subpass.frag"]["targets"]
+    assert "gap_fills" not in m["spirv"]
+    for t in ("wgsl", "hlsl", "glsl310es"):
+        assert m[t]["gap_fills"] == ["subpass_input"], t
+    wgsl = (tmp_path / "out" / "wgsl" / "subpass.frag.wgsl").read_text()
+    assert re.search(r"@group\(0\) @binding\(1\)\s*var \w+: texture_2d<f32>;", wgsl)
+    assert re.search(r"@group\(0\) @binding\(2\)\s*var \w+: texture_2d<u32>;", wgsl)
+    assert re.search(r"@group\(0\) @binding\(3\)\s*var \w+: texture_multisampled_2d<f32>;", wgsl)
+    assert "@builtin(position)" in wgsl and wgsl.count("textureLoad(") == 3
+    es = (tmp_path / "out" / "glsl310es" / "subpass.frag.glsl").read_text()
+    assert es.count("texelFetch(") == 3 and "gl_FragCoord" in es
+    # the shipped SPIR-V keeps the input attachments
+    spv = subprocess.run(["spirv-dis", tmp_path / "out" / "spirv" / "subpass.frag.spv"], capture_output=True, text=True).stdout
+    assert spv.count("SubpassData") == 3
+
+
+def test_struct_varyings_are_flattened_to_one_location_per_member(tmp_path):
+    _tree(tmp_path, {"src/v.vert": VARYING_VERT, "src/v.frag": VARYING_FRAG, "bad/m.frag": VARYING_MATRIX})
+    p = _compile(tmp_path, tmp_path / "src")
+    assert re.search(r"v\.vert +ok +ok +ok +ok +ok", p.stdout) and re.search(r"v\.frag +ok +ok +ok +ok +ok", p.stdout), p.stdout
+    m = _manifest(tmp_path)["shaders"]
+    assert m["v.vert"]["targets"]["wgsl"]["gap_fills"] == ["struct_varyings"]
+    vert = (tmp_path / "out" / "wgsl" / "v.vert.wgsl").read_text()
+    frag = (tmp_path / "out" / "wgsl" / "v.frag.wgsl").read_text()
+    # naga alone dropped struct vertex outputs silently; every member is at its location now
+    out_struct = re.search(r"struct VertexOutput \{(.*?)\}", vert, re.S).group(1)
+    assert re.findall(r"@location\((\d+)\)", out_struct) == ["3", "4", "5", "7"]
+    assert re.search(r"@location\(5\) @interpolate\(flat\) \w+: u32", out_struct)
+    entry = re.search(r"fn main\((.*)\) ->", frag).group(1)
+    assert re.findall(r"@location\((\d+)\)(?: @interpolate\(flat\))? \w+: (\w+<?\w*>?)", entry) == [
+        ("3", "vec4<f32>"), ("4", "vec2<f32>"), ("5", "u32"), ("7", "vec3<f32>")]
+    # a member the pass does not flatten is unsupported, naming it
+    p = _compile(tmp_path, tmp_path / "bad", "--json", check=1)
+    r = json.loads(p.stdout)["stages"]["m.frag"]["targets"]
+    assert r["spirv"]["status"] == "ok"
+    assert re.match(r"wgsl: struct varyings: stage input 'In': member 'm' is not a 32-bit scalar or vector", r["wgsl"]["reason"]), r

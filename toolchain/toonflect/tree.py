@@ -17,6 +17,10 @@ Contract
 - Writer gap fills: where naga 30's HLSL writer lacks `inverse()`, the stage is compiled
   once more for HLSL with a GLSL helper (`toonflect_inverse`, exact cofactor formula)
   defined in place of the built-in, and that HLSL ships; the manifest lists the fill.
+  For every naga target (not SPIR-V), input attachments (`subpassInput`) are read as a
+  texture at the fragment position and struct-typed stage inputs/outputs are flattened
+  to one location per member (toolchain/native/src/spirv_fill.rs); the manifest lists
+  them as `subpass_input` / `struct_varyings` under `targets.<t>.gap_fills`.
 - Outputs: `OUT/<target>/<relative path>.<ext>` for every ok pair, and `OUT/manifest.json`
   (under "shaders", keyed by relative path; per target the status and reason or the output,
   plus the split combined samplers, the specialization constants and what each target
@@ -212,8 +216,10 @@ def compile_tree(paths: list[Path], out: Path, target_names: list[str], include_
             entry = mf.stage_entry(res, target_names, rels)
             entry["combined_samplers"] = mf.combined_sampler_entries(res, target_names, entry["resources"])
             entry["spec_constants"] = mf.spec_constant_entries(res, target_names)
-            if inp.rel in fills:
-                entry["targets"]["hlsl"]["gap_fills"] = fills[inp.rel]
+            for t in target_names:
+                got = (fills.get(inp.rel, []) if t == "hlsl" else []) + list(res.reflection.get("gap_fills", []))
+                if t != "spirv" and got and st[t]["status"] == "ok":
+                    entry["targets"][t]["gap_fills"] = got
         for t in target_names:
             if st[t]["status"] != "ok":
                 entry.setdefault("targets", {})[t] = dict(st[t])

@@ -6,6 +6,7 @@ mod hlsl_fix;
 mod panics;
 mod reflect;
 mod spirv_info;
+mod spirv_fill;
 mod spirv_pass;
 mod translate;
 
@@ -185,6 +186,12 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
             Value::Null
         }
     };
+    let mut reflection = reflection;
+    if !parsed.gap_fills.is_empty() {
+        if let Value::Object(r) = &mut reflection {
+            r.insert("gap_fills".into(), json!(parsed.gap_fills));
+        }
+    }
     let mut ok = !reflection.is_null();
     let mut timings = Obj::new();
     timings.insert("parse_validate_reflect".into(), json!(ms(t_start)));
@@ -210,6 +217,7 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
     o.insert("outputs".into(), Value::Object(outputs));
     o.insert("combined_samplers".into(), json!(parsed.splits.iter().map(|s| s.json()).collect::<Vec<_>>()));
     o.insert("spec_constants".into(), json!(parsed.spec_constants));
+    o.insert("gap_fills".into(), json!(parsed.gap_fills));
     if opt_bool(req, "timing", false)? {
         o.insert("timings_ms".into(), Value::Object(timings));
     }

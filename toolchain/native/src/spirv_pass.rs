@@ -62,20 +62,20 @@ const SC_UNIFORM_CONSTANT: u32 = 0;
 const MODE_LOCAL_SIZE: u32 = 17;
 const MODE_LOCAL_SIZE_ID: u32 = 38;
 
-type Inst = Vec<u32>;
+pub(crate) type Inst = Vec<u32>;
 
-fn op(i: &Inst) -> u32 {
+pub(crate) fn op(i: &Inst) -> u32 {
     i[0] & 0xffff
 }
 
-fn make(opcode: u32, operands: &[u32]) -> Inst {
+pub(crate) fn make(opcode: u32, operands: &[u32]) -> Inst {
     let mut v = Vec::with_capacity(operands.len() + 1);
     v.push(((operands.len() as u32 + 1) << 16) | opcode);
     v.extend_from_slice(operands);
     v
 }
 
-fn parse(words: &[u32]) -> Result<(Vec<u32>, Vec<Inst>), String> {
+pub(crate) fn parse(words: &[u32]) -> Result<(Vec<u32>, Vec<Inst>), String> {
     if words.len() < 5 || words[0] != 0x0723_0203 {
         return Err("not a SPIR-V module".into());
     }
@@ -92,7 +92,7 @@ fn parse(words: &[u32]) -> Result<(Vec<u32>, Vec<Inst>), String> {
     Ok((words[..5].to_vec(), insts))
 }
 
-fn assemble(mut header: Vec<u32>, bound: u32, insts: &[Inst]) -> Vec<u32> {
+pub(crate) fn assemble(mut header: Vec<u32>, bound: u32, insts: &[Inst]) -> Vec<u32> {
     header[3] = bound;
     let mut out = header;
     for i in insts {
@@ -101,7 +101,7 @@ fn assemble(mut header: Vec<u32>, bound: u32, insts: &[Inst]) -> Vec<u32> {
     out
 }
 
-fn literal_string(words: &[u32]) -> String {
+pub(crate) fn literal_string(words: &[u32]) -> String {
     let mut bytes = Vec::new();
     'outer: for w in words {
         for b in w.to_le_bytes() {
@@ -114,7 +114,7 @@ fn literal_string(words: &[u32]) -> String {
     String::from_utf8_lossy(&bytes).into_owned()
 }
 
-fn string_words(s: &str) -> Vec<u32> {
+pub(crate) fn string_words(s: &str) -> Vec<u32> {
     let mut bytes = s.as_bytes().to_vec();
     bytes.push(0);
     while bytes.len() % 4 != 0 {

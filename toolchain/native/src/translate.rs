@@ -41,6 +41,8 @@ pub struct Parsed {
     /// "override" (kept: WGSL `override`) or "folded" (the default value, in every target).
     pub spec_constants: Vec<Value>,
     pub spec_folded: bool,
+    /// Gap fills applied to naga's input (spirv_fill.rs): "subpass_input", "struct_varyings".
+    pub gap_fills: Vec<&'static str>,
 }
 
 /// A failure to read valid SPIR-V: `unsupported` when naga 30 cannot express a construct
@@ -102,6 +104,7 @@ fn naga_parse(words: &[u32], stage: Option<Stage>, original: &[u32]) -> Result<P
         splits: vec![],
         spec_constants: vec![],
         spec_folded: false,
+        gap_fills: vec![],
     })
 }
 
@@ -114,6 +117,15 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
     use crate::spirv_pass;
     let unsupported = |m: String| ParseFailure { message: m, unsupported: true };
     let mut input = spirv_info::propagate_nonwritable(words).unwrap_or_else(|| words.to_vec());
+    let mut gap_fills = vec![];
+    if let Some(w) = crate::spirv_fill::subpass_to_fetch(&input).map_err(|e| unsupported(format!("subpass input: {e}")))? {
+        input = w;
+        gap_fills.push("subpass_input");
+    }
+    if let Some(w) = crate::spirv_fill::flatten_io_structs(&input).map_err(|e| unsupported(format!("struct varyings: {e}")))? {
+        input = w;
+        gap_fills.push("struct_varyings");
+    }
     let mut splits = vec![];
     if let Some((w, s)) = spirv_pass::split_combined(&input, sampler_offset)
         .map_err(|e| unsupported(format!("combined image sampler: {e}")))?
@@ -167,6 +179,7 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
             splits: vec![],
             spec_constants: vec![],
             spec_folded: true,
+            gap_fills: vec![],
         }));
     }
     parsed.spec_constants = spec_constants
@@ -178,6 +191,7 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         .collect();
     parsed.spec_folded = folded;
     parsed.splits = splits;
+    parsed.gap_fills = gap_fills;
     Ok(parsed)
 }
 
@@ -589,6 +603,9 @@ fn glsl_es_limit(m: &Module, version: u16, stage: Stage) -> Option<String> {
                 return Some(format!(
                     "glsl{version}es: arrays of textures or samplers ('{name}') are not supported by naga 30's GLSL writer"
                 ))
+            }
+            TypeInner::Image { class: ImageClass::Sampled { multi: true, .. } | ImageClass::Depth { multi: true }, .. } if version < 310 => {
+                return Some(format!("glsl300es: multisampled texture '{name}': GLSL ES 3.00 has no sampler2DMS (ES 3.10 has)"))
             }
             TypeInner::Image { class: ImageClass::Storage { format, .. }, .. }
                 if !matches!(format, naga::StorageFormat::Rgba32Float | naga::StorageFormat::Rgba16Float | naga::StorageFormat::R32Float
