@@ -2,13 +2,16 @@
 
 Contract
 - Everything is compiled and validated before anything is written: a failed build writes
-  nothing. Each file is written atomically and only when its bytes change; the manifest is
-  written last. Files under `<out>/<target>/` that the build did not produce are removed, so
-  the folder is exactly the pack.
+  nothing. Only files whose bytes change are written, through writer.py: atomic as a whole
+  (a reader never sees a manifest that does not match the files beside it; an interrupted
+  write leaves the old pack or an "incomplete" marker that the next write heals), under a
+  lock on the folder. Files under `<out>/<target>/` that the build did not produce are
+  removed, so the folder is exactly the pack.
 - The pack layout is `<out>/<target>/<technique>/<variant>/<stage>.<ext>` plus
   `<out>/manifest.json`; `compile` writes `<out>/<target>/<file>.<ext>` plus
   `<out>/manifest.json`.
-- `check` builds into a temporary folder and lists every file whose committed bytes differ.
+- `check` builds in memory and lists every file whose committed bytes differ, and an
+  incomplete folder (writer.py), reading under a shared lock.
 """
 from __future__ import annotations
 
@@ -16,8 +19,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import manifest as mf
-from . import recipe, targets as tg
-from .cache import Cache, write_atomic
+from . import recipe, targets as tg, writer
+from .cache import Cache
 from .compiler import Compiler, Unit, raise_errors
 from .errors import UsageError
 from .paths import INCLUDE, SHADERS, cache_dir, display
@@ -90,29 +93,8 @@ def _compile_units(comp: Compiler, units: list[Unit], target_names: list[str], r
     return [results[i] for i in index], comp.versions
 
 
-def _write_tree(out: Path, files: dict[str, bytes], owned_dirs: list[str], report: Report) -> None:
-    """Write `files` (relative path -> bytes) under `out`, manifest.json last, and remove
-    files under `owned_dirs` that are not in `files`."""
-    order = sorted(files, key=lambda p: (p == "manifest.json", p))
-    for rel in order:
-        if write_atomic(out / rel, files[rel]):
-            report.written.append(rel)
-        else:
-            report.unchanged += 1
-    for stale in sorted(out.glob(".manifest.json.*.tmp")):    # left by a killed build
-        stale.unlink()
-    for d in owned_dirs:
-        base = out / d
-        if not base.exists():
-            continue
-        for p in sorted(base.rglob("*")):
-            rel = p.relative_to(out).as_posix()
-            if p.is_file() and rel not in files:
-                p.unlink()
-                report.removed.append(rel)
-        for p in sorted(base.rglob("*"), reverse=True):
-            if p.is_dir() and not any(p.iterdir()):
-                p.rmdir()
+# the one writer of packs and compile folders (tree.py imports it by this name)
+_write_tree = writer.write_tree
 
 
 def pack_files(target_names: list[str], selection: dict[str, set[str]] | None, jobs: int | None,
@@ -176,7 +158,16 @@ def check(out: Path, target_names: list[str], jobs=None, shaders_dir: Path = SHA
     report = Report()
     files = pack_files(target_names, None, jobs, report, None, shaders_dir, include_dir)
     out = Path(out)
+    if not out.is_dir():
+        return report, [f"{display(out)} (missing folder)"]
+    with writer.locked(out, exclusive=False):
+        return report, _stale(out, files, target_names)
+
+
+def _stale(out: Path, files: dict[str, bytes], target_names: list[str]) -> list[str]:
     stale = []
+    if writer.incomplete(out):
+        stale.append(f"{display(out)} (incomplete: an interrupted build was writing it; rerun `toonflect build`)")
     for rel, data in sorted(files.items()):
         p = out / rel
         if not p.is_file():
@@ -189,7 +180,7 @@ def check(out: Path, target_names: list[str], jobs=None, shaders_dir: Path = SHA
             for p in sorted(base.rglob("*")):
                 if p.is_file() and p.relative_to(out).as_posix() not in files:
                     stale.append(f"{display(p)} (not produced by the sources)")
-    return report, stale
+    return stale
 
 
 STAGE_SUFFIX = {".vert": "vertex", ".frag": "fragment", ".comp": "compute"}

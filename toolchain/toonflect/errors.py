@@ -1,12 +1,25 @@
 """Errors that reach users: one clear line each, never a traceback.
 
 `UsageError` (exit 2) is bad input to a command, a malformed recipe or scene, or a missing
-tool; `CompileError` (exit 1) is a shader that does not compile or validate. Both carry
-diagnostics already formatted as `path:line[:col]: error: message`.
+tool, or an environment or file-system problem (an output folder or file that cannot be
+written, a name the file system refuses: the path and the system's reason); `CompileError`
+(exit 1) is a shader that does not compile or validate. Both carry diagnostics already
+formatted as `path:line[:col]: error: message`. `warn` prints one `toonflect: warning:` line
+on stderr (each distinct message once per process), for problems a run survives (a cache
+that cannot be used, an interrupted earlier write it heals).
 """
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
+
+_warned: set[str] = set()
+
+
+def warn(message: str) -> None:
+    if message not in _warned:
+        _warned.add(message)
+        print(f"toonflect: warning: {message}", file=sys.stderr, flush=True)
 
 
 @dataclass(frozen=True)

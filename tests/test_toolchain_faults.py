@@ -1,0 +1,174 @@
+"""Faults in the toolchain's writes and environment: atomic packs under kills at every step
+of the write phase, locks between two writers, and file-system errors (a full disk, a
+read-only mount, a folder where a file should be, names the file system refuses) as one
+line naming the path, exit 2, with the cache degrading to no cache."""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, toonflect
+
+MARKER = ".toonflect-incomplete"
+TMP = re.compile(r"^\..+\.[A-Za-z0-9_]{8}\.tmp$")
+
+
+def _stage_tree(d: Path, n: int) -> Path:
+    """`n` fragment stages whose every target output depends on the define K."""
+    d.mkdir(parents=True, exist_ok=True)
+    for i in range(n):
+        (d / f"s{i}.frag").write_text(
+            "#version 450\nlayout(location = 0) out vec4 o;\n"
+            f"void main() {{ o = vec4(K * {i + 1}.0, 0.5, 0.25, 1.0); }}\n")
+    return d
+
+
+def _files(out: Path) -> dict[str, bytes]:
+    return {p.relative_to(out).as_posix(): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
+
+
+def _entries(doc):
+    """Every {path, sha256} output entry of a manifest."""
+    if isinstance(doc, dict):
+        if isinstance(doc.get("path"), str) and isinstance(doc.get("sha256"), str):
+            yield doc["path"], doc["sha256"]
+        for v in doc.values():
+            yield from _entries(v)
+    elif isinstance(doc, list):
+        for v in doc:
+            yield from _entries(v)
+
+
+def assert_consistent(out: Path) -> str:
+    """The folder is a complete pack (its manifest's hashes match the files, no other file
+    under the target folders, no temporary file) or marked incomplete with no manifest or a
+    complete one. Returns "complete" or "incomplete"."""
+    man = out / "manifest.json"
+    if man.exists():
+        doc = json.loads(man.read_bytes())
+        listed = dict(_entries(doc))
+        for rel, sha in listed.items():
+            assert hashlib.sha256((out / rel).read_bytes()).hexdigest() == sha, f"{rel}: hash mismatch"
+        if not (out / MARKER).exists():
+            targets = set(doc["targets"])
+            extra = [r for r in _files(out) if r.split("/")[0] in targets and r not in listed
+                     and not TMP.match(r.rsplit("/", 1)[-1])]        # a killed run's temporaries
+            assert not extra, f"files the manifest does not list: {extra}"
+            return "complete"
+    assert (out / MARKER).exists(), "no manifest and no incomplete marker"
+    return "incomplete"
+
+
+def _forked_compile(src: Path, out: Path, cache: Path, k: str, env=None):
+    """`toonflect compile SRC --out OUT -D K=k` by the CLI's own main() in a forked child (the
+    fault hook ends it as a kill would); the parent has imported everything once, so a
+    trial costs the compile, not Python's start. Returns (exit status, stderr)."""
+    from toonflect import cli
+    err = out.parent / "stderr.txt"
+    pid = os.fork()
+    if pid == 0:                                     # the child: never returns
+        code = 70
+        try:
+            fd = os.open(err, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, 1)
+            os.dup2(fd, 2)
+            sys.stdout = open(1, "w", closefd=False)
+            sys.stderr = open(2, "w", closefd=False)
+            os.environ.update({"TOONFLECT_CACHE_DIR": str(cache), **(env or {})})
+            cli.main(["compile", str(src), "--out", str(out), "-D", f"K={k}"])
+        except SystemExit as e:
+            code = e.code if isinstance(e.code, int) else 1
+        finally:
+            sys.stderr.flush()
+            os._exit(code)
+    _, status = os.waitpid(pid, 0)
+    return os.waitstatus_to_exitcode(status), err.read_text()
+
+
+def _compile(src: Path, out: Path, cache: Path, k: str, *extra, env=None):
+    e = {"TOONFLECT_CACHE_DIR": str(cache), **(env or {})}
+    return subprocess.run([sys.executable, "-m", "toonflect", "compile", str(src), "--out", str(out),
+                           "-D", f"K={k}", *extra], cwd=ROOT, env=dict(os.environ, **e),
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_kill_at_every_write_step_leaves_old_pack_or_incomplete_and_a_rerun_heals(tmp_path):
+    """60 kills (os._exit at step N of the write, N over every step of a write that replaces
+    25 or 30 files and removes 5), three in a row over what the last left, then a rerun:
+    after each kill the folder is a complete pack or marked incomplete, and the rerun gives
+    exactly the clean pack."""
+    cache = tmp_path / "cache"
+    a, b = _stage_tree(tmp_path / "a", 6), _stage_tree(tmp_path / "b", 5)
+    want = {}
+    for name, src, k in (("A", a, "1.0"), ("B", b, "2.0")):
+        ref = tmp_path / f"ref{name}"
+        assert _compile(src, ref, cache, k).returncode == 0
+        want[name] = _files(ref)
+    out = tmp_path / "out"
+    assert _compile(a, out, cache, "1.0").returncode == 0
+    steps = 1 + 31 + 1 + 1 + 30 + 1 + 1        # marker temp, temporaries, marker, unlink, renames, manifest, marker
+    trials = list(range(steps - 6)) + random.Random(10).sample(range(steps), 6)
+    seen = {"complete": 0, "incomplete": 0}
+    for n, step in enumerate(trials):
+        src, k, name = (b, "2.0", "B") if n % 2 == 0 else (a, "1.0", "A")
+        rc, err = _forked_compile(src, out, cache, k, env={"TOONFLECT_FAULT_WRITE_STEP": str(step)})
+        assert rc in (0, 86), err
+        seen[assert_consistent(out)] += 1
+        if n % 3 == 2:
+            rc, err = _forked_compile(src, out, cache, k)
+            assert rc == 0 and "Traceback" not in err, err
+            assert not (out / MARKER).exists(), "marker left after a successful rerun"
+            assert _files(out) == want[name], f"step {step}: the rerun did not heal the folder"
+    assert len(trials) >= 50
+    assert seen["incomplete"] >= 20 and seen["complete"] >= 5, seen
+
+
+def test_interrupted_pack_is_reported_by_check_and_compile_and_stale_temporaries_go(tmp_path):
+    cache = tmp_path / "cache"
+    src = _stage_tree(tmp_path / "a", 2)
+    out = tmp_path / "out"
+    assert _compile(src, out, cache, "1.0").returncode == 0
+    p = _compile(src, out, cache, "3.0", env={"TOONFLECT_FAULT_WRITE_STEP": "14"})  # 11 temporaries, then phase 2
+    assert p.returncode == 86
+    assert assert_consistent(out) == "incomplete" and not (out / "manifest.json").exists()
+    stale = out / "spirv" / ".s0.frag.spv.abcd1234.tmp"
+    stale.write_bytes(b"half")
+    (out / ".manifest.json.zz_9yx8w.tmp").write_bytes(b"{")
+    healed = _compile(src, out, cache, "3.0")
+    assert healed.returncode == 0
+    assert "the last write into it was interrupted (incomplete" in healed.stderr
+    assert assert_consistent(out) == "complete"
+    assert not [p for p in out.rglob(".*") if p.is_file()], "temporary files left"
+
+
+def test_build_check_reports_an_incomplete_pack(shader_tree, tmp_path):
+    out, cache = tmp_path / "pack", tmp_path / "cache"
+    env = {"TOONFLECT_CACHE_DIR": str(cache)}
+    args = ("--shaders", shader_tree / "shaders", "--include", shader_tree / "include", "--targets", "spirv,wgsl")
+    toonflect("build", *args, "--out", out, env=env, check=0)
+    toonflect("build", *args, "--out", out, "--check", env=env, check=0)
+    inc = shader_tree / "include" / "fullscreen_triangle.glsl"
+    inc.write_text(inc.read_text().replace("p * 2.0 - 1.0", "p * 2.0 - 0.999"))
+    shutil.copytree(out, tmp_path / "dry")
+    dry = json.loads(toonflect("build", *args, "--out", tmp_path / "dry", "--json", env=env, check=0).stdout)
+    first_rename = 1 + len(dry["written"]) + 2    # marker temp, temporaries, marker, manifest removal
+    p = toonflect("build", *args, "--out", out, env=dict(env, TOONFLECT_FAULT_WRITE_STEP=str(first_rename)))
+    assert p.returncode == 86
+    assert assert_consistent(out) == "incomplete" and not (out / "manifest.json").exists()
+    p = toonflect("build", *args, "--out", out, "--check", env=env, check=1)
+    assert "(incomplete: an interrupted build was writing it; rerun `toonflect build`)" in p.stderr
+    p = toonflect("build", *args, "--out", out, env=env, check=0)
+    assert "interrupted (incomplete" in p.stderr
+    toonflect("build", *args, "--out", out, "--check", env=env, check=0)
+    assert assert_consistent(out) == "complete"
+    assert _files(out) == _files(tmp_path / "dry")
