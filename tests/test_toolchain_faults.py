@@ -172,3 +172,145 @@ def test_build_check_reports_an_incomplete_pack(shader_tree, tmp_path):
     toonflect("build", *args, "--out", out, "--check", env=env, check=0)
     assert assert_consistent(out) == "complete"
     assert _files(out) == _files(tmp_path / "dry")
+
+
+# ----------------------------------------------------------------------------- environment
+def _mount(*args) -> bool:
+    return subprocess.run(["mount", *map(str, args)], capture_output=True).returncode == 0
+
+
+@pytest.fixture
+def mounts():
+    """mount(kind, path, ...) for a tmpfs of a size or a read-only bind mount; all unmounted
+    at the end. Skips where this process cannot mount (not root, no CAP_SYS_ADMIN)."""
+    done = []
+
+    def mount(kind, path: Path, arg=None):
+        path.mkdir(parents=True, exist_ok=True)
+        ok = (_mount("-t", "tmpfs", "-o", f"size={arg}", "tmpfs", path) if kind == "tmpfs" else
+              _mount("--bind", path, path) and (done.append(path) or True)
+              and _mount("-o", "remount,ro,bind", path))
+        if not ok:
+            pytest.skip("cannot mount here (needs root with CAP_SYS_ADMIN)")
+        done.append(path)
+        return path
+    yield mount
+    for p in reversed(done):
+        subprocess.run(["umount", str(p)], capture_output=True)
+
+
+def _one_line_error(p, *parts, rc=2):
+    assert p.returncode == rc, (p.returncode, p.stdout, p.stderr)
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and "Traceback" not in p.stderr and "internal error" not in p.stderr, p.stderr
+    for part in parts:
+        assert part in lines[0], (part, lines[0])
+    return lines[0]
+
+
+def test_unusable_out_is_one_line_naming_it_exit_2(tmp_path, mounts):
+    src = _stage_tree(tmp_path / "a", 2)
+    cache = tmp_path / "cache"
+    (tmp_path / "file").write_text("x")
+    _one_line_error(_compile(src, tmp_path / "file", cache, "1.0"), "file: exists and is not a folder")
+    _one_line_error(_compile(src, tmp_path / "file" / "sub", cache, "1.0"), "file/sub")
+    _one_line_error(_compile(src, Path("/proc/toonflect-out"), cache, "1.0"), "/proc/toonflect-out", "cannot make")
+    p = toonflect("build", "--out", tmp_path / "file", "--targets", "spirv", env={"TOONFLECT_CACHE_DIR": str(cache)})
+    _one_line_error(p, "file: exists and is not a folder")
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    assert _compile(src, ro / "pack", cache, "1.0").returncode == 0
+    before = _files(ro / "pack")
+    mounts("ro", ro)
+    _one_line_error(_compile(src, ro / "pack", cache, "2.0"), "Read-only file system",
+                    "nothing in ", "was changed")
+    _one_line_error(_compile(src, ro / "new", cache, "2.0"), "ro/new", "Read-only file system")
+    assert _files(ro / "pack") == before
+
+
+def test_full_disk_leaves_the_old_pack_and_no_temporaries(tmp_path, mounts):
+    src = _stage_tree(tmp_path / "a", 3)
+    cache = tmp_path / "cache"
+    disk = mounts("tmpfs", tmp_path / "disk", "256k")
+    out = disk / "pack"
+    assert _compile(src, out, cache, "1.0").returncode == 0
+    before = _files(out)
+    fd = os.open(disk / "filler", os.O_WRONLY | os.O_CREAT)    # fill what is left
+    try:
+        while os.write(fd, b"\0" * 1024):
+            pass
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+    _one_line_error(_compile(src, out, cache, "2.0"), "No space left on device", "was changed")
+    assert _files(out) == before and assert_consistent(out) == "complete"
+    (disk / "filler").unlink()
+    assert _compile(src, out, cache, "2.0").returncode == 0
+    assert assert_consistent(out) == "complete" and _files(out) != before
+
+
+def test_unusable_cache_degrades_to_no_cache_with_one_warning(tmp_path, mounts):
+    src = _stage_tree(tmp_path / "a", 2)
+    assert _compile(src, tmp_path / "ref", tmp_path / "c0", "1.0").returncode == 0
+    want = _files(tmp_path / "ref")
+    (tmp_path / "cfile").write_text("x")
+    ro = tmp_path / "roc"
+    ro.mkdir()
+    mounts("ro", ro)
+    full = mounts("tmpfs", tmp_path / "full", "8k")
+    for n, cache in enumerate([tmp_path / "cfile", ro, full / "cache"]):
+        p = _compile(src, tmp_path / f"o{n}", cache, "1.0")
+        assert p.returncode == 0, p.stderr
+        warns = [l for l in p.stderr.splitlines() if l.startswith("toonflect: warning: cache")]
+        assert len(warns) == 1 and "building without it" in warns[0], p.stderr
+        assert _files(tmp_path / f"o{n}") == want
+    cache = tmp_path / "cfile"
+    p = toonflect("build", "--targets", "spirv", "--features", "outline=off", "--out", tmp_path / "b",
+                  env={"TOONFLECT_CACHE_DIR": str(cache)}, check=0)
+    assert "cannot be used" in p.stderr
+
+
+def test_cache_entries_of_the_wrong_kind_are_removed_and_rebuilt(tmp_path):
+    src = _stage_tree(tmp_path / "a", 2)
+    cache = tmp_path / "cache"
+    assert _compile(src, tmp_path / "ref", cache, "1.0").returncode == 0
+    want = _files(tmp_path / "ref")
+    entries = sorted(cache.glob("??/*.json"))
+    assert len(entries) >= 4
+    for e in entries[::2]:                       # a folder where an entry's file should be
+        e.unlink()
+        (e / "junk").mkdir(parents=True)
+    shard = entries[1].parent                    # a file where a shard folder should be
+    shutil.rmtree(shard)
+    shard.write_text("not a folder")
+    p = _compile(src, tmp_path / "o", cache, "1.0", "--json")
+    assert p.returncode == 0 and "warning" not in p.stderr, p.stderr
+    assert json.loads(p.stdout)["cache_misses"] >= len(entries[::2])
+    assert _files(tmp_path / "o") == want
+    assert all(e.is_file() for e in entries) and shard.is_dir()
+    p = _compile(src, tmp_path / "o2", cache, "1.0", "--json")
+    assert json.loads(p.stdout)["cache_misses"] == 0
+
+
+def test_names_the_file_system_refuses_and_symlink_loops(tmp_path):
+    cache = tmp_path / "cache"
+    body = "#version 450\nlayout(location = 0) out vec4 o;\nvoid main() { o = vec4(1.0); }\n"
+    bad = os.fsdecode(bytes(tmp_path) + b"/\xff\xfe.frag")
+    Path(bad).write_text(body)
+    _one_line_error(_compile(Path(bad), tmp_path / "o", cache, "1"), "\\xff\\xfe.frag", "not valid UTF-8")
+    d = tmp_path / "tree"
+    d.mkdir()
+    Path(os.fsdecode(bytes(d) + b"/ok\xe9.frag")).write_text(body)
+    _one_line_error(_compile(d, tmp_path / "o", cache, "1"), "ok\\xe9.frag", "not valid UTF-8")
+    _one_line_error(_compile(tmp_path / ("n" * 300 + ".frag"), tmp_path / "o", cache, "1"), "File name too long")
+    long = tmp_path / ("m" * 250 + ".frag")         # fits; its output name (.frag.spv) does not
+    long.write_text(body)
+    _one_line_error(_compile(long, tmp_path / "o", cache, "1"), "File name too long", "was changed")
+    (tmp_path / "loop.glsl").symlink_to("loop.glsl")
+    (tmp_path / "l.frag").write_text('#version 450\n#include "loop.glsl"\n' + body.split("\n", 1)[1])
+    _one_line_error(_compile(tmp_path / "l.frag", tmp_path / "o", cache, "1"),
+                    "l.frag:2:11: error: include 'loop.glsl'", "symbolic link loop")
+    assert not (tmp_path / "o").exists() or not list((tmp_path / "o").rglob("*.spv"))
+    p = _compile(tmp_path / ("n" * 300 + ".frag"), tmp_path / "o", cache, "1", env={"TOONFLECT_DEBUG": "1"})
+    assert p.returncode != 0 and "Traceback" in p.stderr and "File name too long" in p.stderr

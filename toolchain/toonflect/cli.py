@@ -141,6 +141,12 @@ def main(argv=None):
         sys.exit(130)
     except SystemExit:
         raise
+    except OSError as e:    # the environment refused (a file system error): its path and reason, exit 2
+        if os.environ.get("TOONFLECT_DEBUG"):
+            raise
+        from .errors import os_error_line
+        click.echo(os_error_line(e), err=True)
+        sys.exit(2)
     except Exception as e:  # a bug: one line, the traceback only on request
         if os.environ.get("TOONFLECT_DEBUG"):
             raise

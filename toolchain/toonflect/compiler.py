@@ -23,7 +23,7 @@ from pathlib import Path
 
 from . import diagnostics
 from .cache import Cache, key_of
-from .errors import CompileError, Diagnostic, UsageError
+from .errors import CompileError, Diagnostic, UsageError, shown
 from .paths import display
 from .preprocess import Flattened, flatten
 
@@ -59,6 +59,22 @@ class Unit:
     include_dirs: list[Path]
     root: Path | None = None             # a tree given to `compile`: includes may resolve inside it
     prelude: str = ""                    # text after #version (a writer gap fill's helpers)
+
+    def __post_init__(self):
+        # a name that is not UTF-8 cannot go into the manifest, the #line directives or the
+        # native protocol: refused here, before anything is compiled
+        for p in [self.source, *self.include_dirs, *([self.root] if self.root else [])]:
+            check_name(p)
+
+
+def check_name(path: Path) -> None:
+    """A UsageError when `path` is not valid UTF-8 (a byte the file system allows but that
+    no manifest can record); the message shows the bad bytes escaped."""
+    s = str(path)
+    try:
+        s.encode("utf-8")
+    except UnicodeEncodeError:
+        raise UsageError(f"{shown(s)}: the file name is not valid UTF-8; rename it") from None
 
 
 @dataclass

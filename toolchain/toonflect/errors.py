@@ -22,6 +22,18 @@ def warn(message: str) -> None:
         print(f"toonflect: warning: {message}", file=sys.stderr, flush=True)
 
 
+def shown(path) -> str:
+    """A path for a message: bytes that are not UTF-8 escaped as \\xNN."""
+    import os
+    return os.fsencode(os.fspath(path)).decode("utf-8", "backslashreplace")
+
+
+def os_error_line(e: OSError) -> str:
+    """An OSError nobody expected as one line: the path(s) the system named and its reason."""
+    where = ": ".join(shown(f) for f in (e.filename, e.filename2) if f not in (None, ""))
+    return f"toonflect: error: {where + ': ' if where else ''}{e.strerror or e}"
+
+
 @dataclass(frozen=True)
 class Diagnostic:
     path: str

@@ -1,4 +1,5 @@
-"""Where things live: the repository root and its well-known folders."""
+"""Where things live: the repository root and its well-known folders; `display`, how a path
+is shown in messages."""
 from __future__ import annotations
 
 import os
@@ -20,8 +21,13 @@ def cache_dir() -> Path:
 
 
 def display(path: Path) -> str:
-    """A path as users see it in messages: relative to the repository when inside it."""
-    path = Path(path).resolve()
+    """A path as users see it in messages: relative to the repository when inside it. Never
+    fails: a path that cannot be resolved (a symbolic link loop, a name too long) is shown
+    as given, made absolute."""
+    try:
+        path = Path(path).resolve()
+    except (OSError, RuntimeError):          # RuntimeError: Python 3.11's symlink loop
+        path = Path(os.path.abspath(path))
     try:
         return path.relative_to(ROOT).as_posix()
     except ValueError:

@@ -13,6 +13,9 @@ Contract
   (given the -D defines and the `#define`/`#undef` lines met so far) is not resolved: it
   becomes an empty line. A condition this module cannot evaluate (a function-like macro, an
   unknown operator) counts as active, so its includes are resolved as before.
+- A file that cannot be read, or an include that the file system cannot resolve (a
+  symbolic link loop, a name too long), is a UsageError (exit 2) at the include line,
+  naming the path and the reason: the file system's state, not the shader's text.
 - The flattened text is what the cache key covers: an edit to an include changes exactly the
   stages that include it.
 """
@@ -184,6 +187,8 @@ def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str], root:
             lines = file.read_text(encoding="utf-8").splitlines()
         except UnicodeDecodeError as e:
             raise CompileError(diagnostics=[Diagnostic(name, None, None, f"not UTF-8 text ({e.reason})")])
+        except OSError as e:
+            raise UsageError(f"{name}: cannot read: {e.strerror or e}") from None
         seen_version = False
         for lineno, line in enumerate(lines, 1):
             if _VERSION.match(line):
@@ -237,8 +242,16 @@ def _resolve(target: str, file: Path, include_dirs: list[Path], roots: list[Path
     col = line.index(target) + 1 if target in line else None
     candidates = [file.parent / target] + [Path(d) / target for d in include_dirs]
     for cand in candidates:
-        cand = cand.resolve()
-        if cand.is_file():
+        try:
+            cand = cand.resolve()
+            found = cand.is_file()
+        except RuntimeError:                 # Python 3.11's resolve() on a symbolic link loop
+            raise UsageError(diagnostics=[Diagnostic(
+                name, lineno, col, f"include '{target}': {display(cand)}: symbolic link loop")]) from None
+        except OSError as e:                 # a name too long, a loop met by stat
+            raise UsageError(diagnostics=[Diagnostic(
+                name, lineno, col, f"include '{target}': {display(cand)}: {e.strerror or e}")]) from None
+        if found:
             if not any(cand.is_relative_to(r) for r in roots):
                 raise CompileError(diagnostics=[Diagnostic(
                     name, lineno, col,

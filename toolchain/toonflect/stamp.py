@@ -134,7 +134,11 @@ def record(argv, report: dict) -> None:
                 written=[], removed=[], unchanged=n, up_to_date=True)
     path, ident = _path(argv)
     text = "\n\x1e\n".join([ident, summary, json.dumps(noop), _state(opts)])
-    write_atomic(Path(path), text.encode("utf-8"))
+    try:
+        write_atomic(Path(path), text.encode("utf-8", "surrogateescape"))
+    except OSError as e:          # the cache folder cannot be written: the next build checks by content
+        from .errors import warn
+        warn(f"{path}: cannot record the up-to-date stamp ({e.strerror or e}); the next build checks by content")
 
 
 if __name__ == "__main__":      # pragma: no cover
