@@ -33,7 +33,8 @@ bool outline_candidates_before(int ka, uint ia, uint pa, int kb, uint ib, uint p
     return ka < kb || (ka == kb && (ia < ib || (ia == ib && pa < pb)));
 }
 
-/* Insert candidate (k, i, s) keeping the two best of distinct ids. */
+/* Insert candidate (k, i, s) keeping the two best of distinct ids. Domain: any values;
+   integer comparisons, exact on every target. */
 OutlineCandidates outline_candidates_insert(OutlineCandidates b, int k, uint i, uint s) {
     if (i == b.id.x && b.pos.x != OUTLINE_CAND_NONE) {
         if (outline_candidates_before(k, i, s, b.key.x, b.id.x, b.pos.x)) {
@@ -55,7 +56,7 @@ OutlineCandidates outline_candidates_insert(OutlineCandidates b, int k, uint i, 
 }
 
 /* 1.0 if the best candidate of `b` whose id is not `self_id` has a power distance <= 0
-   (lies within its width), else 0.0. */
+   (lies within its width), else 0.0. Domain: any candidates; exactly 0.0 or 1.0. */
 float outline_candidates_coverage(OutlineCandidates b, uint self_id) {
     int k = b.id.x != self_id ? b.key.x : b.key.y;
     uint s = b.id.x != self_id ? b.pos.x : b.pos.y;

@@ -6,7 +6,8 @@
 // OUTLINE_RADIUS (a #define) bounds the search: widths above it are clamped to it.
 #extension GL_EXT_samplerless_texture_functions : require
 
-/* 1.0 if pixel p of the G-buffer ids is an outline pixel, else 0.0. */
+/* 1.0 if pixel p of the G-buffer ids is an outline pixel, else 0.0. Domain: p inside the
+   texture; integer arithmetic, exactly 0.0 or 1.0 on every target. */
 float outline_coverage(utexture2D ids, ivec2 p) {
     ivec2 last = textureSize(ids, 0) - ivec2(1);
     uint self_id = texelFetch(ids, p, 0).x;

@@ -2,7 +2,7 @@
 // that takes part in outlining writes (object id, desired outline width in pixels) to an
 // rg32uint render target at location 1. Id 0 is the background (the target's clear value).
 
-/* The G-buffer texel for one fragment. */
+/* The G-buffer texel for one fragment. Domain: any id and width; integer, exact. */
 uvec2 outline_gbuffer_texel(uint object_id, uint width_px) {
     return uvec2(object_id, width_px);
 }

@@ -8,7 +8,8 @@
 #include "outline_candidates.glsl"
 
 /* Consider seed position s (packed; NONE is skipped) for pixel p: its id and width from the
-   G-buffer `ids`, width clamped to `radius`. */
+   G-buffer `ids`, width clamped to `radius`. Domain: p inside the texture, radius >= 0;
+   integer arithmetic, exact on every target. */
 OutlineCandidates outline_jfa_consider(OutlineCandidates b, utexture2D ids, ivec2 p, uint s, int radius) {
     if (s == OUTLINE_CAND_NONE) {
         return b;

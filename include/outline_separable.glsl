@@ -30,7 +30,8 @@ void outline_separable_insert(inout ivec2 key, inout uvec2 id, int k, uint i) {
 }
 
 /* A row candidate packed as (-key) << 21 | id: key = dx^2 - w^2 in [-R^2, 0] (R <= 32), id
-   below 2^21; OUTLINE_SEP_NONE when there is none (id 0). */
+   below 2^21; OUTLINE_SEP_NONE when there is none (id 0). Domain: as stated (key in
+   [-R^2, 0], R <= 32); integer, exact. */
 uint outline_separable_pack(int key, uint id) {
     return id == 0u ? OUTLINE_SEP_NONE : (uint(-key) << OUTLINE_SEP_ID_BITS) | (id & OUTLINE_SEP_ID_MASK);
 }

@@ -10,7 +10,8 @@
    sign (w = 0 and -0 count as positive), and the quotient clip.xy / w is clamped to
    [-1e6, 1e6] so it stays finite.
    Domain: finite clip. For w >= 1e-6 and |clip.xy / w| <= 1e6 the result is exactly
-   projective_uv(clip). Points at w ~ 0 map far outside [0, 1] and points behind the eye
+   projective_uv(clip), within 4 ulp of float64 or of what rounding the inputs by one ulp
+   makes (uv near 0 cancels in + 0.5). Points at w ~ 0 map far outside [0, 1] and points behind the eye
    (w < 0) to a mirrored position: meaningless but finite; a clamp-to-edge sampler returns
    an edge texel. Never NaN or Inf for finite input. */
 vec2 projective_uv_safe(vec4 clip) {

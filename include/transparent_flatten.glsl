@@ -13,7 +13,9 @@
    d = its distance from `eye`; the weight is clamp((d - fade.x) / (fade.y - fade.x), 0, 1),
    and a step at fade.x when fade.y <= fade.x.
    Domain: finite inputs, depth in [0, 1). A homogeneous w of 0 (the point at infinity) counts
-   as infinitely far: weight 1. Always in [0, 1], never NaN. */
+   as infinitely far: weight 1. Always in [0, 1], never NaN. Unprojecting a depth value is
+   ill-conditioned (the relative error of d grows with d / near), so the bound is 4 ulp of 1
+   beyond what rounding the inputs by one ulp makes (docs/figures/math.md). */
 float transparent_flatten_weight(mat4 inv_view_proj, vec3 eye, vec2 uv, float depth, vec2 fade) {
     vec4 p = inv_view_proj * vec4(uv * 2.0 - 1.0, depth, 1.0);
     if (!(abs(p.w) > 1e-30)) {

@@ -46,67 +46,109 @@ layout(location = 0) out vec4 _fs2p_location0;
 
 vec2 mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(inout vec3 eye, inout vec4 center, inout vec4 axis_u, inout vec4 axis_v, inout float weight) {
     vec3 d = vec3(0.0);
-    vec3 _e25 = eye;
-    vec4 _e26 = center;
-    d = (_e25 - _e26.xyz);
-    vec3 _e29 = d;
-    vec4 _e30 = axis_u;
-    float _e34 = axis_u[3u];
-    vec3 _e36 = d;
-    vec4 _e37 = axis_v;
-    float _e41 = axis_v[3u];
-    float _e44 = weight;
-    return (vec2((dot(_e29, _e30.xyz) / _e34), (dot(_e36, _e37.xyz) / _e41)) * _e44);
+    float su = 0.0;
+    float local = 0.0;
+    float sv = 0.0;
+    float local_1 = 0.0;
+    vec3 _e37 = eye;
+    vec4 _e38 = center;
+    d = (_e37 - _e38.xyz);
+    float _e42 = axis_u[3u];
+    if ((_e42 > 1e-20)) {
+        vec3 _e44 = d;
+        vec4 _e45 = axis_u;
+        float _e49 = axis_u[3u];
+        local = (dot(_e44, _e45.xyz) / _e49);
+    } else {
+        local = 0.0;
+    }
+    float _e51 = local;
+    su = _e51;
+    float _e53 = axis_v[3u];
+    if ((_e53 > 1e-20)) {
+        vec3 _e55 = d;
+        vec4 _e56 = axis_v;
+        float _e60 = axis_v[3u];
+        local_1 = (dot(_e55, _e56.xyz) / _e60);
+    } else {
+        local_1 = 0.0;
+    }
+    float _e62 = local_1;
+    sv = _e62;
+    float _e63 = su;
+    float _e64 = sv;
+    float _e66 = weight;
+    return clamp((vec2(_e63, _e64) * _e66), vec2(-1000000.0, -1000000.0), vec2(1000000.0, 1000000.0));
 }
 
-vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip) {
-    vec4 _e20 = clip;
-    float _e23 = clip[3u];
-    return (((_e20.xy / vec2(_e23)) * 0.5) + vec2(0.5));
+vec2 projective_uv_safe_u0028_vf4_u003b(inout vec4 clip) {
+    float w = 0.0;
+    float local_2 = 0.0;
+    float _e31 = clip[3u];
+    if ((_e31 >= 0.0)) {
+        float _e34 = clip[3u];
+        local_2 = max(_e34, 1e-6);
+    } else {
+        float _e37 = clip[3u];
+        local_2 = min(_e37, -1e-6);
+    }
+    float _e39 = local_2;
+    w = _e39;
+    vec4 _e40 = clip;
+    float _e42 = w;
+    return ((clamp((_e40.xy / vec2(_e42)), vec2(-1000000.0, -1000000.0), vec2(1000000.0, 1000000.0)) * 0.5) + vec2(0.5));
+}
+
+vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip_1) {
+    vec4 param = vec4(0.0);
+    vec4 _e29 = clip_1;
+    param = _e29;
+    vec2 _e30 = projective_uv_safe_u0028_vf4_u003b(param);
+    return _e30;
 }
 
 void main_1() {
     vec3 reflected = vec3(0.0);
-    vec4 param = vec4(0.0);
+    vec4 param_1 = vec4(0.0);
     vec3 color = vec3(0.0);
     vec2 st = vec2(0.0);
-    vec3 param_1 = vec3(0.0);
-    vec4 param_2 = vec4(0.0);
+    vec3 param_2 = vec3(0.0);
     vec4 param_3 = vec4(0.0);
     vec4 param_4 = vec4(0.0);
-    float param_5 = 0.0;
+    vec4 param_5 = vec4(0.0);
+    float param_6 = 0.0;
     float streak = 0.0;
-    vec4 _e29 = v_clip_1;
-    param = _e29;
-    vec2 _e30 = projective_uv_u0028_vf4_u003b(param);
-    vec4 _e31 = texture(_group_1_binding_2_fs, vec2(_e30));
-    reflected = _e31.xyz;
-    vec4 _e34 = _group_1_binding_0_fs.color;
-    vec3 _e36 = reflected;
-    float _e39 = _group_1_binding_1_fs.surface[0u];
-    color = mix(_e34.xyz, _e36, vec3(_e39));
-    vec2 _e42 = v_uv_1;
-    vec4 _e44 = _group_0_binding_0_fs.camera_pos;
-    param_1 = _e44.xyz;
-    vec4 _e47 = _group_1_binding_1_fs.center;
-    param_2 = _e47;
-    vec4 _e49 = _group_1_binding_1_fs.axis_u;
-    param_3 = _e49;
-    vec4 _e51 = _group_1_binding_1_fs.axis_v;
-    param_4 = _e51;
-    float _e54 = _group_1_binding_1_fs.highlight[3u];
-    param_5 = _e54;
-    vec2 _e55 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_1, param_2, param_3, param_4, param_5);
-    st = (_e42 + _e55);
-    vec2 _e57 = st;
-    vec4 _e58 = texture(_group_1_binding_4_fs, vec2(_e57));
-    streak = _e58.x;
-    vec3 _e60 = color;
-    vec4 _e62 = _group_1_binding_1_fs.highlight;
-    float _e64 = streak;
-    color = mix(_e60, _e62.xyz, vec3(_e64));
-    vec3 _e67 = color;
-    out_color = vec4(_e67.x, _e67.y, _e67.z, 1.0);
+    vec4 _e37 = v_clip_1;
+    param_1 = _e37;
+    vec2 _e38 = projective_uv_u0028_vf4_u003b(param_1);
+    vec4 _e39 = texture(_group_1_binding_2_fs, vec2(_e38));
+    reflected = _e39.xyz;
+    vec4 _e42 = _group_1_binding_0_fs.color;
+    vec3 _e44 = reflected;
+    float _e47 = _group_1_binding_1_fs.surface[0u];
+    color = mix(_e42.xyz, _e44, vec3(_e47));
+    vec2 _e50 = v_uv_1;
+    vec4 _e52 = _group_0_binding_0_fs.camera_pos;
+    param_2 = _e52.xyz;
+    vec4 _e55 = _group_1_binding_1_fs.center;
+    param_3 = _e55;
+    vec4 _e57 = _group_1_binding_1_fs.axis_u;
+    param_4 = _e57;
+    vec4 _e59 = _group_1_binding_1_fs.axis_v;
+    param_5 = _e59;
+    float _e62 = _group_1_binding_1_fs.highlight[3u];
+    param_6 = _e62;
+    vec2 _e63 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_2, param_3, param_4, param_5, param_6);
+    st = (_e50 + _e63);
+    vec2 _e65 = st;
+    vec4 _e66 = texture(_group_1_binding_4_fs, vec2(_e65));
+    streak = _e66.x;
+    vec3 _e68 = color;
+    vec4 _e70 = _group_1_binding_1_fs.highlight;
+    float _e72 = streak;
+    color = mix(_e68, _e70.xyz, vec3(_e72));
+    vec3 _e75 = color;
+    out_color = vec4(_e75.x, _e75.y, _e75.z, 1.0);
     return;
 }
 

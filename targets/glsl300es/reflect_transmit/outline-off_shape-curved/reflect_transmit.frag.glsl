@@ -171,36 +171,38 @@ vec2 projective_uv_safe_u0028_vf4_u003b(inout vec4 clip) {
 }
 
 vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip_1) {
-    vec4 _e32 = clip_1;
-    float _e35 = clip_1[3u];
-    return (((_e32.xy / vec2(_e35)) * 0.5) + vec2(0.5));
+    vec4 param_6 = vec4(0.0);
+    vec4 _e33 = clip_1;
+    param_6 = _e33;
+    vec2 _e34 = projective_uv_safe_u0028_vf4_u003b(param_6);
+    return _e34;
 }
 
 void main_1() {
     vec2 screen = vec2(0.0);
-    vec4 param_6 = vec4(0.0);
-    vec2 mirrored = vec2(0.0);
     vec4 param_7 = vec4(0.0);
+    vec2 mirrored = vec2(0.0);
+    vec4 param_8 = vec4(0.0);
     vec3 reflection_1 = vec3(0.0);
     vec3 transmission_1 = vec3(0.0);
     vec3 color = vec3(0.0);
-    vec3 param_8 = vec3(0.0);
     vec3 param_9 = vec3(0.0);
     vec3 param_10 = vec3(0.0);
-    float param_11 = 0.0;
-    vec4 param_12 = vec4(0.0);
+    vec3 param_11 = vec3(0.0);
+    float param_12 = 0.0;
+    vec4 param_13 = vec4(0.0);
     float t = 0.0;
-    vec3 param_13 = vec3(0.0);
     vec3 param_14 = vec3(0.0);
-    float param_15 = 0.0;
+    vec3 param_15 = vec3(0.0);
+    float param_16 = 0.0;
     float highlight = 0.0;
     vec4 _e48 = v_clip_1;
-    param_6 = _e48;
-    vec2 _e49 = projective_uv_u0028_vf4_u003b(param_6);
+    param_7 = _e48;
+    vec2 _e49 = projective_uv_u0028_vf4_u003b(param_7);
     screen = _e49;
     vec4 _e50 = v_reflect_clip_1;
-    param_7 = _e50;
-    vec2 _e51 = projective_uv_safe_u0028_vf4_u003b(param_7);
+    param_8 = _e50;
+    vec2 _e51 = projective_uv_safe_u0028_vf4_u003b(param_8);
     mirrored = _e51;
     vec2 _e52 = mirrored;
     vec4 _e53 = texture(_group_1_binding_2_fs, vec2(_e52));
@@ -209,25 +211,25 @@ void main_1() {
     vec4 _e56 = texture(_group_1_binding_4_fs, vec2(_e55));
     transmission_1 = _e56.xyz;
     vec3 _e58 = reflection_1;
-    param_8 = _e58;
+    param_9 = _e58;
     vec3 _e59 = transmission_1;
-    param_9 = _e59;
+    param_10 = _e59;
     vec4 _e61 = _group_1_binding_1_fs.weights;
-    param_10 = _e61.xyz;
+    param_11 = _e61.xyz;
     float _e65 = _group_1_binding_1_fs.weights[3u];
-    param_11 = _e65;
+    param_12 = _e65;
     vec4 _e67 = _group_1_binding_1_fs.blend;
-    param_12 = _e67;
-    vec3 _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_8, param_9, param_10, param_11, param_12);
+    param_13 = _e67;
+    vec3 _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_9, param_10, param_11, param_12, param_13);
     color = _e68;
     vec4 _e70 = _group_0_binding_0_fs.camera_pos;
     vec3 _e72 = v_world_1;
     vec3 _e74 = v_normal_1;
-    param_13 = _e74;
-    param_14 = (_e70.xyz - _e72);
+    param_14 = _e74;
+    param_15 = (_e70.xyz - _e72);
     float _e77 = _group_1_binding_1_fs.highlight[3u];
-    param_15 = _e77;
-    float _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_13, param_14, param_15);
+    param_16 = _e77;
+    float _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_14, param_15, param_16);
     t = _e78;
     float _e79 = t;
     vec4 _e81 = texture(_group_1_binding_6_fs, vec2(vec2(_e79, 0.5)));

@@ -65,12 +65,15 @@ smooth out vec3 _vs2fs_location2;
 smooth out vec3 _vs2fs_location3;
 
 vec3 plane_project_u0028_vf3_u003b_vf4_u003b(inout vec3 p, inout vec4 plane) {
-    vec3 _e23 = p;
-    vec4 _e24 = plane;
+    float s = 0.0;
     vec4 _e26 = plane;
     vec3 _e28 = p;
     float _e31 = plane[3u];
-    return (_e23 - (_e24.xyz * (dot(_e26.xyz, _e28) + _e31)));
+    s = clamp((dot(_e26.xyz, _e28) + _e31), -1e30, 1e30);
+    vec3 _e34 = p;
+    vec4 _e35 = plane;
+    float _e37 = s;
+    return (_e34 - (_e35.xyz * _e37));
 }
 
 void main_1() {
@@ -78,28 +81,28 @@ void main_1() {
     vec4 clip = vec4(0.0);
     vec3 param = vec3(0.0);
     vec4 param_1 = vec4(0.0);
-    mat4x4 _e26 = _group_1_binding_0_vs.model;
-    vec3 _e27 = in_position_1;
-    world = (_e26 * vec4(_e27.x, _e27.y, _e27.z, 1.0));
-    mat4x4 _e34 = _group_0_binding_0_vs.view_proj;
-    vec4 _e35 = world;
-    clip = (_e34 * _e35);
-    vec4 _e37 = clip;
-    v_clip = _e37;
-    mat4x4 _e39 = _group_1_binding_1_vs.reflect_view_proj;
-    vec4 _e40 = world;
-    param = _e40.xyz;
-    vec4 _e43 = _group_1_binding_1_vs.plane;
-    param_1 = _e43;
-    vec3 _e44 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
-    v_reflect_clip = (_e39 * vec4(_e44.x, _e44.y, _e44.z, 1.0));
-    vec4 _e50 = world;
-    v_world = _e50.xyz;
-    mat4x4 _e53 = _group_1_binding_0_vs.normal_matrix;
-    vec3 _e54 = in_normal_1;
-    v_normal = (_e53 * vec4(_e54.x, _e54.y, _e54.z, 0.0)).xyz;
-    vec4 _e61 = clip;
-    unnamed.gen_gl_Position = _e61;
+    mat4x4 _e28 = _group_1_binding_0_vs.model;
+    vec3 _e29 = in_position_1;
+    world = (_e28 * vec4(_e29.x, _e29.y, _e29.z, 1.0));
+    mat4x4 _e36 = _group_0_binding_0_vs.view_proj;
+    vec4 _e37 = world;
+    clip = (_e36 * _e37);
+    vec4 _e39 = clip;
+    v_clip = _e39;
+    mat4x4 _e41 = _group_1_binding_1_vs.reflect_view_proj;
+    vec4 _e42 = world;
+    param = _e42.xyz;
+    vec4 _e45 = _group_1_binding_1_vs.plane;
+    param_1 = _e45;
+    vec3 _e46 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
+    v_reflect_clip = (_e41 * vec4(_e46.x, _e46.y, _e46.z, 1.0));
+    vec4 _e52 = world;
+    v_world = _e52.xyz;
+    mat4x4 _e55 = _group_1_binding_0_vs.normal_matrix;
+    vec3 _e56 = in_normal_1;
+    v_normal = (_e55 * vec4(_e56.x, _e56.y, _e56.z, 0.0)).xyz;
+    vec4 _e63 = clip;
+    unnamed.gen_gl_Position = _e63;
     return;
 }
 

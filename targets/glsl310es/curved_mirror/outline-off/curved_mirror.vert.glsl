@@ -60,12 +60,15 @@ layout(location = 1) smooth out vec3 _vs2fs_location1;
 layout(location = 2) smooth out vec3 _vs2fs_location2;
 
 vec3 plane_project_u0028_vf3_u003b_vf4_u003b(inout vec3 p, inout vec4 plane) {
-    vec3 _e21 = p;
-    vec4 _e22 = plane;
+    float s = 0.0;
     vec4 _e24 = plane;
     vec3 _e26 = p;
     float _e29 = plane[3u];
-    return (_e21 - (_e22.xyz * (dot(_e24.xyz, _e26) + _e29)));
+    s = clamp((dot(_e24.xyz, _e26) + _e29), -1e30, 1e30);
+    vec3 _e32 = p;
+    vec4 _e33 = plane;
+    float _e35 = s;
+    return (_e32 - (_e33.xyz * _e35));
 }
 
 void main_1() {
@@ -73,26 +76,26 @@ void main_1() {
     vec3 on_plane = vec3(0.0);
     vec3 param = vec3(0.0);
     vec4 param_1 = vec4(0.0);
-    mat4x4 _e24 = _group_1_binding_0_vs.model;
-    vec3 _e25 = in_position_1;
-    world = (_e24 * vec4(_e25.x, _e25.y, _e25.z, 1.0));
-    vec4 _e31 = world;
-    param = _e31.xyz;
-    vec4 _e34 = _group_1_binding_1_vs.plane;
-    param_1 = _e34;
-    vec3 _e35 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
-    on_plane = _e35;
-    mat4x4 _e37 = _group_1_binding_1_vs.reflect_view_proj;
-    vec3 _e38 = on_plane;
-    v_reflect_clip = (_e37 * vec4(_e38.x, _e38.y, _e38.z, 1.0));
-    vec4 _e44 = world;
-    v_world = _e44.xyz;
-    mat4x4 _e47 = _group_1_binding_0_vs.normal_matrix;
-    vec3 _e48 = in_normal_1;
-    v_normal = (_e47 * vec4(_e48.x, _e48.y, _e48.z, 0.0)).xyz;
-    mat4x4 _e56 = _group_0_binding_0_vs.view_proj;
-    vec4 _e57 = world;
-    unnamed.gen_gl_Position = (_e56 * _e57);
+    mat4x4 _e26 = _group_1_binding_0_vs.model;
+    vec3 _e27 = in_position_1;
+    world = (_e26 * vec4(_e27.x, _e27.y, _e27.z, 1.0));
+    vec4 _e33 = world;
+    param = _e33.xyz;
+    vec4 _e36 = _group_1_binding_1_vs.plane;
+    param_1 = _e36;
+    vec3 _e37 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
+    on_plane = _e37;
+    mat4x4 _e39 = _group_1_binding_1_vs.reflect_view_proj;
+    vec3 _e40 = on_plane;
+    v_reflect_clip = (_e39 * vec4(_e40.x, _e40.y, _e40.z, 1.0));
+    vec4 _e46 = world;
+    v_world = _e46.xyz;
+    mat4x4 _e49 = _group_1_binding_0_vs.normal_matrix;
+    vec3 _e50 = in_normal_1;
+    v_normal = (_e49 * vec4(_e50.x, _e50.y, _e50.z, 0.0)).xyz;
+    mat4x4 _e58 = _group_0_binding_0_vs.view_proj;
+    vec4 _e59 = world;
+    unnamed.gen_gl_Position = (_e58 * _e59);
     return;
 }
 

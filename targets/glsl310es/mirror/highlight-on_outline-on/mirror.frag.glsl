@@ -52,82 +52,124 @@ layout(location = 0) out vec4 _fs2p_location0;
 layout(location = 1) out uvec2 _fs2p_location1;
 
 uvec2 outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(inout uint object_id, inout uint width_px) {
-    uint _e23 = object_id;
-    uint _e24 = width_px;
-    return uvec2(_e23, _e24);
+    uint _e31 = object_id;
+    uint _e32 = width_px;
+    return uvec2(_e31, _e32);
 }
 
 vec2 mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(inout vec3 eye, inout vec4 center, inout vec4 axis_u, inout vec4 axis_v, inout float weight) {
     vec3 d = vec3(0.0);
-    vec3 _e27 = eye;
-    vec4 _e28 = center;
-    d = (_e27 - _e28.xyz);
-    vec3 _e31 = d;
-    vec4 _e32 = axis_u;
-    float _e36 = axis_u[3u];
-    vec3 _e38 = d;
-    vec4 _e39 = axis_v;
-    float _e43 = axis_v[3u];
-    float _e46 = weight;
-    return (vec2((dot(_e31, _e32.xyz) / _e36), (dot(_e38, _e39.xyz) / _e43)) * _e46);
+    float su = 0.0;
+    float local = 0.0;
+    float sv = 0.0;
+    float local_1 = 0.0;
+    vec3 _e39 = eye;
+    vec4 _e40 = center;
+    d = (_e39 - _e40.xyz);
+    float _e44 = axis_u[3u];
+    if ((_e44 > 1e-20)) {
+        vec3 _e46 = d;
+        vec4 _e47 = axis_u;
+        float _e51 = axis_u[3u];
+        local = (dot(_e46, _e47.xyz) / _e51);
+    } else {
+        local = 0.0;
+    }
+    float _e53 = local;
+    su = _e53;
+    float _e55 = axis_v[3u];
+    if ((_e55 > 1e-20)) {
+        vec3 _e57 = d;
+        vec4 _e58 = axis_v;
+        float _e62 = axis_v[3u];
+        local_1 = (dot(_e57, _e58.xyz) / _e62);
+    } else {
+        local_1 = 0.0;
+    }
+    float _e64 = local_1;
+    sv = _e64;
+    float _e65 = su;
+    float _e66 = sv;
+    float _e68 = weight;
+    return clamp((vec2(_e65, _e66) * _e68), vec2(-1000000.0, -1000000.0), vec2(1000000.0, 1000000.0));
 }
 
-vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip) {
-    vec4 _e22 = clip;
-    float _e25 = clip[3u];
-    return (((_e22.xy / vec2(_e25)) * 0.5) + vec2(0.5));
+vec2 projective_uv_safe_u0028_vf4_u003b(inout vec4 clip) {
+    float w = 0.0;
+    float local_2 = 0.0;
+    float _e33 = clip[3u];
+    if ((_e33 >= 0.0)) {
+        float _e36 = clip[3u];
+        local_2 = max(_e36, 1e-6);
+    } else {
+        float _e39 = clip[3u];
+        local_2 = min(_e39, -1e-6);
+    }
+    float _e41 = local_2;
+    w = _e41;
+    vec4 _e42 = clip;
+    float _e44 = w;
+    return ((clamp((_e42.xy / vec2(_e44)), vec2(-1000000.0, -1000000.0), vec2(1000000.0, 1000000.0)) * 0.5) + vec2(0.5));
+}
+
+vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip_1) {
+    vec4 param = vec4(0.0);
+    vec4 _e31 = clip_1;
+    param = _e31;
+    vec2 _e32 = projective_uv_safe_u0028_vf4_u003b(param);
+    return _e32;
 }
 
 void main_1() {
     vec3 reflected = vec3(0.0);
-    vec4 param = vec4(0.0);
+    vec4 param_1 = vec4(0.0);
     vec3 color = vec3(0.0);
     vec2 st = vec2(0.0);
-    vec3 param_1 = vec3(0.0);
-    vec4 param_2 = vec4(0.0);
+    vec3 param_2 = vec3(0.0);
     vec4 param_3 = vec4(0.0);
     vec4 param_4 = vec4(0.0);
-    float param_5 = 0.0;
+    vec4 param_5 = vec4(0.0);
+    float param_6 = 0.0;
     float streak = 0.0;
-    uint param_6 = 0u;
     uint param_7 = 0u;
-    vec4 _e33 = v_clip_1;
-    param = _e33;
-    vec2 _e34 = projective_uv_u0028_vf4_u003b(param);
-    vec4 _e35 = texture(_group_1_binding_2_fs, vec2(_e34));
-    reflected = _e35.xyz;
-    vec4 _e38 = _group_1_binding_0_fs.color;
-    vec3 _e40 = reflected;
-    float _e43 = _group_1_binding_1_fs.surface[0u];
-    color = mix(_e38.xyz, _e40, vec3(_e43));
-    vec2 _e46 = v_uv_1;
-    vec4 _e48 = _group_0_binding_0_fs.camera_pos;
-    param_1 = _e48.xyz;
-    vec4 _e51 = _group_1_binding_1_fs.center;
-    param_2 = _e51;
-    vec4 _e53 = _group_1_binding_1_fs.axis_u;
-    param_3 = _e53;
-    vec4 _e55 = _group_1_binding_1_fs.axis_v;
-    param_4 = _e55;
-    float _e58 = _group_1_binding_1_fs.highlight[3u];
-    param_5 = _e58;
-    vec2 _e59 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_1, param_2, param_3, param_4, param_5);
-    st = (_e46 + _e59);
-    vec2 _e61 = st;
-    vec4 _e62 = texture(_group_1_binding_4_fs, vec2(_e61));
-    streak = _e62.x;
-    vec3 _e64 = color;
-    vec4 _e66 = _group_1_binding_1_fs.highlight;
-    float _e68 = streak;
-    color = mix(_e64, _e66.xyz, vec3(_e68));
-    vec3 _e71 = color;
-    out_color = vec4(_e71.x, _e71.y, _e71.z, 1.0);
-    uint _e78 = _group_1_binding_0_fs.outline[0u];
-    param_6 = _e78;
-    uint _e81 = _group_1_binding_0_fs.outline[1u];
-    param_7 = _e81;
-    uvec2 _e82 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_6, param_7);
-    out_id_width = _e82;
+    uint param_8 = 0u;
+    vec4 _e41 = v_clip_1;
+    param_1 = _e41;
+    vec2 _e42 = projective_uv_u0028_vf4_u003b(param_1);
+    vec4 _e43 = texture(_group_1_binding_2_fs, vec2(_e42));
+    reflected = _e43.xyz;
+    vec4 _e46 = _group_1_binding_0_fs.color;
+    vec3 _e48 = reflected;
+    float _e51 = _group_1_binding_1_fs.surface[0u];
+    color = mix(_e46.xyz, _e48, vec3(_e51));
+    vec2 _e54 = v_uv_1;
+    vec4 _e56 = _group_0_binding_0_fs.camera_pos;
+    param_2 = _e56.xyz;
+    vec4 _e59 = _group_1_binding_1_fs.center;
+    param_3 = _e59;
+    vec4 _e61 = _group_1_binding_1_fs.axis_u;
+    param_4 = _e61;
+    vec4 _e63 = _group_1_binding_1_fs.axis_v;
+    param_5 = _e63;
+    float _e66 = _group_1_binding_1_fs.highlight[3u];
+    param_6 = _e66;
+    vec2 _e67 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_2, param_3, param_4, param_5, param_6);
+    st = (_e54 + _e67);
+    vec2 _e69 = st;
+    vec4 _e70 = texture(_group_1_binding_4_fs, vec2(_e69));
+    streak = _e70.x;
+    vec3 _e72 = color;
+    vec4 _e74 = _group_1_binding_1_fs.highlight;
+    float _e76 = streak;
+    color = mix(_e72, _e74.xyz, vec3(_e76));
+    vec3 _e79 = color;
+    out_color = vec4(_e79.x, _e79.y, _e79.z, 1.0);
+    uint _e86 = _group_1_binding_0_fs.outline[0u];
+    param_7 = _e86;
+    uint _e89 = _group_1_binding_0_fs.outline[1u];
+    param_8 = _e89;
+    uvec2 _e90 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_7, param_8);
+    out_id_width = _e90;
     return;
 }
 

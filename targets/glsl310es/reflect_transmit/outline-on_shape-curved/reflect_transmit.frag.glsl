@@ -186,38 +186,40 @@ vec2 projective_uv_safe_u0028_vf4_u003b(inout vec4 clip) {
 }
 
 vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip_1) {
-    vec4 _e33 = clip_1;
-    float _e36 = clip_1[3u];
-    return (((_e33.xy / vec2(_e36)) * 0.5) + vec2(0.5));
+    vec4 param_6 = vec4(0.0);
+    vec4 _e34 = clip_1;
+    param_6 = _e34;
+    vec2 _e35 = projective_uv_safe_u0028_vf4_u003b(param_6);
+    return _e35;
 }
 
 void main_1() {
     vec2 screen = vec2(0.0);
-    vec4 param_6 = vec4(0.0);
-    vec2 mirrored = vec2(0.0);
     vec4 param_7 = vec4(0.0);
+    vec2 mirrored = vec2(0.0);
+    vec4 param_8 = vec4(0.0);
     vec3 reflection_1 = vec3(0.0);
     vec3 transmission_1 = vec3(0.0);
     vec3 color = vec3(0.0);
-    vec3 param_8 = vec3(0.0);
     vec3 param_9 = vec3(0.0);
     vec3 param_10 = vec3(0.0);
-    float param_11 = 0.0;
-    vec4 param_12 = vec4(0.0);
+    vec3 param_11 = vec3(0.0);
+    float param_12 = 0.0;
+    vec4 param_13 = vec4(0.0);
     float t = 0.0;
-    vec3 param_13 = vec3(0.0);
     vec3 param_14 = vec3(0.0);
-    float param_15 = 0.0;
+    vec3 param_15 = vec3(0.0);
+    float param_16 = 0.0;
     float highlight = 0.0;
-    uint param_16 = 0u;
     uint param_17 = 0u;
+    uint param_18 = 0u;
     vec4 _e51 = v_clip_1;
-    param_6 = _e51;
-    vec2 _e52 = projective_uv_u0028_vf4_u003b(param_6);
+    param_7 = _e51;
+    vec2 _e52 = projective_uv_u0028_vf4_u003b(param_7);
     screen = _e52;
     vec4 _e53 = v_reflect_clip_1;
-    param_7 = _e53;
-    vec2 _e54 = projective_uv_safe_u0028_vf4_u003b(param_7);
+    param_8 = _e53;
+    vec2 _e54 = projective_uv_safe_u0028_vf4_u003b(param_8);
     mirrored = _e54;
     vec2 _e55 = mirrored;
     vec4 _e56 = texture(_group_1_binding_2_fs, vec2(_e55));
@@ -226,25 +228,25 @@ void main_1() {
     vec4 _e59 = texture(_group_1_binding_4_fs, vec2(_e58));
     transmission_1 = _e59.xyz;
     vec3 _e61 = reflection_1;
-    param_8 = _e61;
+    param_9 = _e61;
     vec3 _e62 = transmission_1;
-    param_9 = _e62;
+    param_10 = _e62;
     vec4 _e64 = _group_1_binding_1_fs.weights;
-    param_10 = _e64.xyz;
+    param_11 = _e64.xyz;
     float _e68 = _group_1_binding_1_fs.weights[3u];
-    param_11 = _e68;
+    param_12 = _e68;
     vec4 _e70 = _group_1_binding_1_fs.blend;
-    param_12 = _e70;
-    vec3 _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_8, param_9, param_10, param_11, param_12);
+    param_13 = _e70;
+    vec3 _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_9, param_10, param_11, param_12, param_13);
     color = _e71;
     vec4 _e73 = _group_0_binding_0_fs.camera_pos;
     vec3 _e75 = v_world_1;
     vec3 _e77 = v_normal_1;
-    param_13 = _e77;
-    param_14 = (_e73.xyz - _e75);
+    param_14 = _e77;
+    param_15 = (_e73.xyz - _e75);
     float _e80 = _group_1_binding_1_fs.highlight[3u];
-    param_15 = _e80;
-    float _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_13, param_14, param_15);
+    param_16 = _e80;
+    float _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_14, param_15, param_16);
     t = _e81;
     float _e82 = t;
     vec4 _e84 = texture(_group_1_binding_6_fs, vec2(vec2(_e82, 0.5)));
@@ -256,10 +258,10 @@ void main_1() {
     vec3 _e93 = color;
     out_color = vec4(_e93.x, _e93.y, _e93.z, 1.0);
     uint _e100 = _group_1_binding_0_fs.outline[0u];
-    param_16 = _e100;
+    param_17 = _e100;
     uint _e103 = _group_1_binding_0_fs.outline[1u];
-    param_17 = _e103;
-    uvec2 _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_16, param_17);
+    param_18 = _e103;
+    uvec2 _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_17, param_18);
     out_id_width = _e104;
     return;
 }

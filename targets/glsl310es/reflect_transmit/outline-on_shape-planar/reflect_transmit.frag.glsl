@@ -47,19 +47,19 @@ layout(location = 0) out vec4 _fs2p_location0;
 layout(location = 1) out uvec2 _fs2p_location1;
 
 uvec2 outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(inout uint object_id, inout uint width_px) {
-    uint _e22 = object_id;
-    uint _e23 = width_px;
-    return uvec2(_e22, _e23);
+    uint _e28 = object_id;
+    uint _e29 = width_px;
+    return uvec2(_e28, _e29);
 }
 
 float reflect_transmit_intensity_u0028_vf3_u003b_vf3_u003b(inout vec3 c, inout vec3 weights) {
-    float _e23 = weights[0u];
-    float _e25 = c[0u];
-    float _e28 = weights[1u];
-    float _e30 = c[1u];
-    float _e34 = weights[2u];
-    float _e36 = c[2u];
-    return (((_e23 * _e25) + (_e28 * _e30)) + (_e34 * _e36));
+    float _e29 = weights[0u];
+    float _e31 = c[0u];
+    float _e34 = weights[1u];
+    float _e36 = c[1u];
+    float _e40 = weights[2u];
+    float _e42 = c[2u];
+    return (((_e29 * _e31) + (_e34 * _e36)) + (_e40 * _e42));
 }
 
 vec3 reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(inout vec3 reflection, inout vec3 transmission, inout vec3 weights_1, inout float reflection_important, inout vec4 blend) {
@@ -74,104 +74,124 @@ vec3 reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u00
     float i_other = 0.0;
     float k = 0.0;
     float local = 0.0;
-    vec3 _e36 = reflection;
-    param = _e36;
-    vec3 _e37 = weights_1;
-    param_1 = _e37;
-    float _e38 = reflect_transmit_intensity_u0028_vf3_u003b_vf3_u003b(param, param_1);
-    i_r = _e38;
-    vec3 _e39 = transmission;
-    param_2 = _e39;
-    vec3 _e40 = weights_1;
-    param_3 = _e40;
-    float _e41 = reflect_transmit_intensity_u0028_vf3_u003b_vf3_u003b(param_2, param_3);
-    i_t = _e41;
-    float _e42 = reflection_important;
-    refl = (_e42 >= 0.5);
-    bool _e44 = refl;
-    vec3 _e45 = reflection;
-    vec3 _e46 = transmission;
-    important = mix(_e46, _e45, bvec3(_e44));
-    bool _e49 = refl;
-    float _e50 = i_t;
-    float _e51 = i_r;
-    i_other = (_e49 ? _e50 : _e51);
-    float _e53 = i_r;
-    float _e54 = i_t;
-    float _e58 = blend[0u];
-    if ((abs((_e53 - _e54)) > _e58)) {
-        vec3 _e60 = important;
-        return _e60;
+    vec3 _e42 = reflection;
+    param = _e42;
+    vec3 _e43 = weights_1;
+    param_1 = _e43;
+    float _e44 = reflect_transmit_intensity_u0028_vf3_u003b_vf3_u003b(param, param_1);
+    i_r = _e44;
+    vec3 _e45 = transmission;
+    param_2 = _e45;
+    vec3 _e46 = weights_1;
+    param_3 = _e46;
+    float _e47 = reflect_transmit_intensity_u0028_vf3_u003b_vf3_u003b(param_2, param_3);
+    i_t = _e47;
+    float _e48 = reflection_important;
+    refl = (_e48 >= 0.5);
+    bool _e50 = refl;
+    vec3 _e51 = reflection;
+    vec3 _e52 = transmission;
+    important = mix(_e52, _e51, bvec3(_e50));
+    bool _e55 = refl;
+    float _e56 = i_t;
+    float _e57 = i_r;
+    i_other = (_e55 ? _e56 : _e57);
+    float _e59 = i_r;
+    float _e60 = i_t;
+    float _e64 = blend[0u];
+    if ((abs((_e59 - _e60)) > _e64)) {
+        vec3 _e66 = important;
+        return _e66;
     }
-    float _e61 = i_other;
-    float _e63 = blend[1u];
-    if ((_e61 <= _e63)) {
-        float _e66 = blend[2u];
-        local = _e66;
+    float _e67 = i_other;
+    float _e69 = blend[1u];
+    if ((_e67 <= _e69)) {
+        float _e72 = blend[2u];
+        local = _e72;
     } else {
-        float _e68 = blend[3u];
-        local = _e68;
+        float _e74 = blend[3u];
+        local = _e74;
     }
-    float _e69 = local;
-    k = _e69;
-    vec3 _e70 = important;
-    float _e71 = k;
-    float _e72 = i_other;
-    return clamp((_e70 * (_e71 * _e72)), vec3(0.0), vec3(1.0));
+    float _e75 = local;
+    k = _e75;
+    vec3 _e76 = important;
+    float _e77 = k;
+    float _e78 = i_other;
+    return clamp((_e76 * (_e77 * _e78)), vec3(0.0), vec3(1.0));
 }
 
-vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip) {
-    vec4 _e21 = clip;
-    float _e24 = clip[3u];
-    return (((_e21.xy / vec2(_e24)) * 0.5) + vec2(0.5));
+vec2 projective_uv_safe_u0028_vf4_u003b(inout vec4 clip) {
+    float w = 0.0;
+    float local_1 = 0.0;
+    float _e30 = clip[3u];
+    if ((_e30 >= 0.0)) {
+        float _e33 = clip[3u];
+        local_1 = max(_e33, 1e-6);
+    } else {
+        float _e36 = clip[3u];
+        local_1 = min(_e36, -1e-6);
+    }
+    float _e38 = local_1;
+    w = _e38;
+    vec4 _e39 = clip;
+    float _e41 = w;
+    return ((clamp((_e39.xy / vec2(_e41)), vec2(-1000000.0, -1000000.0), vec2(1000000.0, 1000000.0)) * 0.5) + vec2(0.5));
+}
+
+vec2 projective_uv_u0028_vf4_u003b(inout vec4 clip_1) {
+    vec4 param_4 = vec4(0.0);
+    vec4 _e28 = clip_1;
+    param_4 = _e28;
+    vec2 _e29 = projective_uv_safe_u0028_vf4_u003b(param_4);
+    return _e29;
 }
 
 void main_1() {
     vec2 screen = vec2(0.0);
-    vec4 param_4 = vec4(0.0);
+    vec4 param_5 = vec4(0.0);
     vec2 mirrored = vec2(0.0);
     vec3 reflection_1 = vec3(0.0);
     vec3 transmission_1 = vec3(0.0);
     vec3 color = vec3(0.0);
-    vec3 param_5 = vec3(0.0);
     vec3 param_6 = vec3(0.0);
     vec3 param_7 = vec3(0.0);
-    float param_8 = 0.0;
-    vec4 param_9 = vec4(0.0);
-    uint param_10 = 0u;
+    vec3 param_8 = vec3(0.0);
+    float param_9 = 0.0;
+    vec4 param_10 = vec4(0.0);
     uint param_11 = 0u;
-    vec4 _e33 = v_clip_1;
-    param_4 = _e33;
-    vec2 _e34 = projective_uv_u0028_vf4_u003b(param_4);
-    screen = _e34;
-    vec2 _e35 = screen;
-    mirrored = _e35;
-    vec2 _e36 = mirrored;
-    vec4 _e37 = texture(_group_1_binding_2_fs, vec2(_e36));
-    reflection_1 = _e37.xyz;
-    vec2 _e39 = screen;
-    vec4 _e40 = texture(_group_1_binding_4_fs, vec2(_e39));
-    transmission_1 = _e40.xyz;
-    vec3 _e42 = reflection_1;
-    param_5 = _e42;
-    vec3 _e43 = transmission_1;
-    param_6 = _e43;
-    vec4 _e45 = _group_1_binding_1_fs.weights;
-    param_7 = _e45.xyz;
-    float _e49 = _group_1_binding_1_fs.weights[3u];
-    param_8 = _e49;
-    vec4 _e51 = _group_1_binding_1_fs.blend;
-    param_9 = _e51;
-    vec3 _e52 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_5, param_6, param_7, param_8, param_9);
-    color = _e52;
-    vec3 _e53 = color;
-    out_color = vec4(_e53.x, _e53.y, _e53.z, 1.0);
-    uint _e60 = _group_1_binding_0_fs.outline[0u];
-    param_10 = _e60;
-    uint _e63 = _group_1_binding_0_fs.outline[1u];
-    param_11 = _e63;
-    uvec2 _e64 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_10, param_11);
-    out_id_width = _e64;
+    uint param_12 = 0u;
+    vec4 _e39 = v_clip_1;
+    param_5 = _e39;
+    vec2 _e40 = projective_uv_u0028_vf4_u003b(param_5);
+    screen = _e40;
+    vec2 _e41 = screen;
+    mirrored = _e41;
+    vec2 _e42 = mirrored;
+    vec4 _e43 = texture(_group_1_binding_2_fs, vec2(_e42));
+    reflection_1 = _e43.xyz;
+    vec2 _e45 = screen;
+    vec4 _e46 = texture(_group_1_binding_4_fs, vec2(_e45));
+    transmission_1 = _e46.xyz;
+    vec3 _e48 = reflection_1;
+    param_6 = _e48;
+    vec3 _e49 = transmission_1;
+    param_7 = _e49;
+    vec4 _e51 = _group_1_binding_1_fs.weights;
+    param_8 = _e51.xyz;
+    float _e55 = _group_1_binding_1_fs.weights[3u];
+    param_9 = _e55;
+    vec4 _e57 = _group_1_binding_1_fs.blend;
+    param_10 = _e57;
+    vec3 _e58 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_6, param_7, param_8, param_9, param_10);
+    color = _e58;
+    vec3 _e59 = color;
+    out_color = vec4(_e59.x, _e59.y, _e59.z, 1.0);
+    uint _e66 = _group_1_binding_0_fs.outline[0u];
+    param_11 = _e66;
+    uint _e69 = _group_1_binding_0_fs.outline[1u];
+    param_12 = _e69;
+    uvec2 _e70 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_11, param_12);
+    out_id_width = _e70;
     return;
 }
 

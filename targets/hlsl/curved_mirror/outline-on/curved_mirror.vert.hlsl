@@ -76,12 +76,16 @@ struct VertexOutput_main {
 
 float3 plane_project_u0028_vf3_u003b_vf4_u003b(inout float3 p, inout float4 plane)
 {
-    float3 _e21 = p;
-    float4 _e22 = plane;
+    float s = (float)0;
+
     float4 _e24 = plane;
     float3 _e26 = p;
     float _e29 = plane[3u];
-    return (_e21 - (_e22.xyz * (dot(_e24.xyz, _e26) + _e29)));
+    s = clamp((dot(_e24.xyz, _e26) + _e29), -1e30, 1e30);
+    float3 _e32 = p;
+    float4 _e33 = plane;
+    float _e35 = s;
+    return (_e32 - (_e33.xyz * _e35));
 }
 
 void main_1()
@@ -91,26 +95,26 @@ void main_1()
     float3 param = (float3)0;
     float4 param_1 = (float4)0;
 
-    float4x4 _e24 = object.model;
-    float3 _e25 = in_position_1;
-    world = mul(float4(_e25.x, _e25.y, _e25.z, 1.0), _e24);
-    float4 _e31 = world;
-    param = _e31.xyz;
-    float4 _e34 = curved.plane;
-    param_1 = _e34;
-    const float3 _e35 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
-    on_plane = _e35;
-    float4x4 _e37 = curved.reflect_view_proj;
-    float3 _e38 = on_plane;
-    v_reflect_clip = mul(float4(_e38.x, _e38.y, _e38.z, 1.0), _e37);
-    float4 _e44 = world;
-    v_world = _e44.xyz;
-    float4x4 _e47 = object.normal_matrix;
-    float3 _e48 = in_normal_1;
-    v_normal = mul(float4(_e48.x, _e48.y, _e48.z, 0.0), _e47).xyz;
-    float4x4 _e56 = frame.view_proj;
-    float4 _e57 = world;
-    unnamed.gl_Position = mul(_e57, _e56);
+    float4x4 _e26 = object.model;
+    float3 _e27 = in_position_1;
+    world = mul(float4(_e27.x, _e27.y, _e27.z, 1.0), _e26);
+    float4 _e33 = world;
+    param = _e33.xyz;
+    float4 _e36 = curved.plane;
+    param_1 = _e36;
+    const float3 _e37 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
+    on_plane = _e37;
+    float4x4 _e39 = curved.reflect_view_proj;
+    float3 _e40 = on_plane;
+    v_reflect_clip = mul(float4(_e40.x, _e40.y, _e40.z, 1.0), _e39);
+    float4 _e46 = world;
+    v_world = _e46.xyz;
+    float4x4 _e49 = object.normal_matrix;
+    float3 _e50 = in_normal_1;
+    v_normal = mul(float4(_e50.x, _e50.y, _e50.z, 0.0), _e49).xyz;
+    float4x4 _e58 = frame.view_proj;
+    float4 _e59 = world;
+    unnamed.gl_Position = mul(_e59, _e58);
     return;
 }
 

@@ -41,30 +41,53 @@ struct FragmentInput_main {
     float2 v_uv_2 : LOC1;
 };
 
-float2 projective_uv_u0028_vf4_u003b(inout float4 clip_)
+float2 projective_uv_safe_u0028_vf4_u003b(inout float4 clip_)
 {
-    float4 _e17 = clip_;
-    float _e20 = clip_[3u];
-    return (((_e17.xy / (_e20).xx) * 0.5) + (0.5).xx);
+    float w = (float)0;
+    float local = (float)0;
+
+    float _e27 = clip_[3u];
+    if ((_e27 >= 0.0)) {
+        float _e30 = clip_[3u];
+        local = max(_e30, 1e-6);
+    } else {
+        float _e33 = clip_[3u];
+        local = min(_e33, -1e-6);
+    }
+    float _e35 = local;
+    w = _e35;
+    float4 _e36 = clip_;
+    float _e38 = w;
+    return ((clamp((_e36.xy / (_e38).xx), float2(-1000000.0, -1000000.0), float2(1000000.0, 1000000.0)) * 0.5) + (0.5).xx);
+}
+
+float2 projective_uv_u0028_vf4_u003b(inout float4 clip_1)
+{
+    float4 param = (float4)0;
+
+    float4 _e25 = clip_1;
+    param = _e25;
+    const float2 _e26 = projective_uv_safe_u0028_vf4_u003b(param);
+    return _e26;
 }
 
 void main_1()
 {
     float3 reflected = (float3)0;
-    float4 param = (float4)0;
+    float4 param_1 = (float4)0;
     float3 color = (float3)0;
 
-    float4 _e19 = v_clip_1;
-    param = _e19;
-    const float2 _e20 = projective_uv_u0028_vf4_u003b(param);
-    float4 _e21 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e20);
-    reflected = _e21.xyz;
-    float4 _e24 = object.color;
-    float3 _e26 = reflected;
-    float _e29 = mirror.surface[0u];
-    color = lerp(_e24.xyz, _e26, (_e29).xxx);
-    float3 _e32 = color;
-    out_color = float4(_e32.x, _e32.y, _e32.z, 1.0);
+    float4 _e26 = v_clip_1;
+    param_1 = _e26;
+    const float2 _e27 = projective_uv_u0028_vf4_u003b(param_1);
+    float4 _e28 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e27);
+    reflected = _e28.xyz;
+    float4 _e31 = object.color;
+    float3 _e33 = reflected;
+    float _e36 = mirror.surface[0u];
+    color = lerp(_e31.xyz, _e33, (_e36).xxx);
+    float3 _e39 = color;
+    out_color = float4(_e39.x, _e39.y, _e39.z, 1.0);
     return;
 }
 

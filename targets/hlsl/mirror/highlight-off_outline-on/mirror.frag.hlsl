@@ -49,43 +49,66 @@ struct FragmentInput_main {
 
 uint2 outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(inout uint object_id, inout uint width_px)
 {
-    uint _e21 = object_id;
-    uint _e22 = width_px;
-    return uint2(_e21, _e22);
+    uint _e28 = object_id;
+    uint _e29 = width_px;
+    return uint2(_e28, _e29);
 }
 
-float2 projective_uv_u0028_vf4_u003b(inout float4 clip_)
+float2 projective_uv_safe_u0028_vf4_u003b(inout float4 clip_)
 {
-    float4 _e20 = clip_;
-    float _e23 = clip_[3u];
-    return (((_e20.xy / (_e23).xx) * 0.5) + (0.5).xx);
+    float w = (float)0;
+    float local = (float)0;
+
+    float _e30 = clip_[3u];
+    if ((_e30 >= 0.0)) {
+        float _e33 = clip_[3u];
+        local = max(_e33, 1e-6);
+    } else {
+        float _e36 = clip_[3u];
+        local = min(_e36, -1e-6);
+    }
+    float _e38 = local;
+    w = _e38;
+    float4 _e39 = clip_;
+    float _e41 = w;
+    return ((clamp((_e39.xy / (_e41).xx), float2(-1000000.0, -1000000.0), float2(1000000.0, 1000000.0)) * 0.5) + (0.5).xx);
+}
+
+float2 projective_uv_u0028_vf4_u003b(inout float4 clip_1)
+{
+    float4 param = (float4)0;
+
+    float4 _e28 = clip_1;
+    param = _e28;
+    const float2 _e29 = projective_uv_safe_u0028_vf4_u003b(param);
+    return _e29;
 }
 
 void main_1()
 {
     float3 reflected = (float3)0;
-    float4 param = (float4)0;
+    float4 param_1 = (float4)0;
     float3 color = (float3)0;
-    uint param_1 = (uint)0;
     uint param_2 = (uint)0;
+    uint param_3 = (uint)0;
 
-    float4 _e24 = v_clip_1;
-    param = _e24;
-    const float2 _e25 = projective_uv_u0028_vf4_u003b(param);
-    float4 _e26 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e25);
-    reflected = _e26.xyz;
-    float4 _e29 = object.color;
-    float3 _e31 = reflected;
-    float _e34 = mirror.surface[0u];
-    color = lerp(_e29.xyz, _e31, (_e34).xxx);
-    float3 _e37 = color;
-    out_color = float4(_e37.x, _e37.y, _e37.z, 1.0);
-    uint _e44 = object.outline[0u];
-    param_1 = _e44;
-    uint _e47 = object.outline[1u];
-    param_2 = _e47;
-    const uint2 _e48 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_1, param_2);
-    out_id_width = _e48;
+    float4 _e31 = v_clip_1;
+    param_1 = _e31;
+    const float2 _e32 = projective_uv_u0028_vf4_u003b(param_1);
+    float4 _e33 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e32);
+    reflected = _e33.xyz;
+    float4 _e36 = object.color;
+    float3 _e38 = reflected;
+    float _e41 = mirror.surface[0u];
+    color = lerp(_e36.xyz, _e38, (_e41).xxx);
+    float3 _e44 = color;
+    out_color = float4(_e44.x, _e44.y, _e44.z, 1.0);
+    uint _e51 = object.outline[0u];
+    param_2 = _e51;
+    uint _e54 = object.outline[1u];
+    param_3 = _e54;
+    const uint2 _e55 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_2, param_3);
+    out_id_width = _e55;
     return;
 }
 

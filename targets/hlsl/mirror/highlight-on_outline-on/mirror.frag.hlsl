@@ -49,87 +49,132 @@ struct FragmentInput_main {
 
 uint2 outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(inout uint object_id, inout uint width_px)
 {
-    uint _e23 = object_id;
-    uint _e24 = width_px;
-    return uint2(_e23, _e24);
+    uint _e31 = object_id;
+    uint _e32 = width_px;
+    return uint2(_e31, _e32);
 }
 
 float2 mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(inout float3 eye, inout float4 center_, inout float4 axis_u, inout float4 axis_v, inout float weight)
 {
     float3 d = (float3)0;
+    float su = (float)0;
+    float local = (float)0;
+    float sv = (float)0;
+    float local_1 = (float)0;
 
-    float3 _e27 = eye;
-    float4 _e28 = center_;
-    d = (_e27 - _e28.xyz);
-    float3 _e31 = d;
-    float4 _e32 = axis_u;
-    float _e36 = axis_u[3u];
-    float3 _e38 = d;
-    float4 _e39 = axis_v;
-    float _e43 = axis_v[3u];
-    float _e46 = weight;
-    return (float2((dot(_e31, _e32.xyz) / _e36), (dot(_e38, _e39.xyz) / _e43)) * _e46);
+    float3 _e39 = eye;
+    float4 _e40 = center_;
+    d = (_e39 - _e40.xyz);
+    float _e44 = axis_u[3u];
+    if ((_e44 > 1e-20)) {
+        float3 _e46 = d;
+        float4 _e47 = axis_u;
+        float _e51 = axis_u[3u];
+        local = (dot(_e46, _e47.xyz) / _e51);
+    } else {
+        local = 0.0;
+    }
+    float _e53 = local;
+    su = _e53;
+    float _e55 = axis_v[3u];
+    if ((_e55 > 1e-20)) {
+        float3 _e57 = d;
+        float4 _e58 = axis_v;
+        float _e62 = axis_v[3u];
+        local_1 = (dot(_e57, _e58.xyz) / _e62);
+    } else {
+        local_1 = 0.0;
+    }
+    float _e64 = local_1;
+    sv = _e64;
+    float _e65 = su;
+    float _e66 = sv;
+    float _e68 = weight;
+    return clamp((float2(_e65, _e66) * _e68), float2(-1000000.0, -1000000.0), float2(1000000.0, 1000000.0));
 }
 
-float2 projective_uv_u0028_vf4_u003b(inout float4 clip_)
+float2 projective_uv_safe_u0028_vf4_u003b(inout float4 clip_)
 {
-    float4 _e22 = clip_;
-    float _e25 = clip_[3u];
-    return (((_e22.xy / (_e25).xx) * 0.5) + (0.5).xx);
+    float w = (float)0;
+    float local_2 = (float)0;
+
+    float _e33 = clip_[3u];
+    if ((_e33 >= 0.0)) {
+        float _e36 = clip_[3u];
+        local_2 = max(_e36, 1e-6);
+    } else {
+        float _e39 = clip_[3u];
+        local_2 = min(_e39, -1e-6);
+    }
+    float _e41 = local_2;
+    w = _e41;
+    float4 _e42 = clip_;
+    float _e44 = w;
+    return ((clamp((_e42.xy / (_e44).xx), float2(-1000000.0, -1000000.0), float2(1000000.0, 1000000.0)) * 0.5) + (0.5).xx);
+}
+
+float2 projective_uv_u0028_vf4_u003b(inout float4 clip_1)
+{
+    float4 param = (float4)0;
+
+    float4 _e31 = clip_1;
+    param = _e31;
+    const float2 _e32 = projective_uv_safe_u0028_vf4_u003b(param);
+    return _e32;
 }
 
 void main_1()
 {
     float3 reflected = (float3)0;
-    float4 param = (float4)0;
+    float4 param_1 = (float4)0;
     float3 color = (float3)0;
     float2 st = (float2)0;
-    float3 param_1 = (float3)0;
-    float4 param_2 = (float4)0;
+    float3 param_2 = (float3)0;
     float4 param_3 = (float4)0;
     float4 param_4 = (float4)0;
-    float param_5 = (float)0;
+    float4 param_5 = (float4)0;
+    float param_6 = (float)0;
     float streak = (float)0;
-    uint param_6 = (uint)0;
     uint param_7 = (uint)0;
+    uint param_8 = (uint)0;
 
-    float4 _e33 = v_clip_1;
-    param = _e33;
-    const float2 _e34 = projective_uv_u0028_vf4_u003b(param);
-    float4 _e35 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e34);
-    reflected = _e35.xyz;
-    float4 _e38 = object.color;
-    float3 _e40 = reflected;
-    float _e43 = mirror.surface[0u];
-    color = lerp(_e38.xyz, _e40, (_e43).xxx);
-    float2 _e46 = v_uv_1;
-    float4 _e48 = frame.camera_pos;
-    param_1 = _e48.xyz;
-    float4 _e51 = mirror.center_;
-    param_2 = _e51;
-    float4 _e53 = mirror.axis_u;
-    param_3 = _e53;
-    float4 _e55 = mirror.axis_v;
-    param_4 = _e55;
-    float _e58 = mirror.highlight[3u];
-    param_5 = _e58;
-    const float2 _e59 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_1, param_2, param_3, param_4, param_5);
-    st = (_e46 + _e59);
-    float2 _e61 = st;
-    float4 _e62 = mirror_streak_tex.Sample(mirror_streak_smp, _e61);
-    streak = _e62.x;
-    float3 _e64 = color;
-    float4 _e66 = mirror.highlight;
-    float _e68 = streak;
-    color = lerp(_e64, _e66.xyz, (_e68).xxx);
-    float3 _e71 = color;
-    out_color = float4(_e71.x, _e71.y, _e71.z, 1.0);
-    uint _e78 = object.outline[0u];
-    param_6 = _e78;
-    uint _e81 = object.outline[1u];
-    param_7 = _e81;
-    const uint2 _e82 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_6, param_7);
-    out_id_width = _e82;
+    float4 _e41 = v_clip_1;
+    param_1 = _e41;
+    const float2 _e42 = projective_uv_u0028_vf4_u003b(param_1);
+    float4 _e43 = mirror_reflection_tex.Sample(mirror_reflection_smp, _e42);
+    reflected = _e43.xyz;
+    float4 _e46 = object.color;
+    float3 _e48 = reflected;
+    float _e51 = mirror.surface[0u];
+    color = lerp(_e46.xyz, _e48, (_e51).xxx);
+    float2 _e54 = v_uv_1;
+    float4 _e56 = frame.camera_pos;
+    param_2 = _e56.xyz;
+    float4 _e59 = mirror.center_;
+    param_3 = _e59;
+    float4 _e61 = mirror.axis_u;
+    param_4 = _e61;
+    float4 _e63 = mirror.axis_v;
+    param_5 = _e63;
+    float _e66 = mirror.highlight[3u];
+    param_6 = _e66;
+    const float2 _e67 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param_2, param_3, param_4, param_5, param_6);
+    st = (_e54 + _e67);
+    float2 _e69 = st;
+    float4 _e70 = mirror_streak_tex.Sample(mirror_streak_smp, _e69);
+    streak = _e70.x;
+    float3 _e72 = color;
+    float4 _e74 = mirror.highlight;
+    float _e76 = streak;
+    color = lerp(_e72, _e74.xyz, (_e76).xxx);
+    float3 _e79 = color;
+    out_color = float4(_e79.x, _e79.y, _e79.z, 1.0);
+    uint _e86 = object.outline[0u];
+    param_7 = _e86;
+    uint _e89 = object.outline[1u];
+    param_8 = _e89;
+    const uint2 _e90 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_7, param_8);
+    out_id_width = _e90;
     return;
 }
 

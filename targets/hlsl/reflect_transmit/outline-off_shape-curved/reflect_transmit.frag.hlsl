@@ -177,38 +177,41 @@ float2 projective_uv_safe_u0028_vf4_u003b(inout float4 clip_)
 
 float2 projective_uv_u0028_vf4_u003b(inout float4 clip_1)
 {
-    float4 _e32 = clip_1;
-    float _e35 = clip_1[3u];
-    return (((_e32.xy / (_e35).xx) * 0.5) + (0.5).xx);
+    float4 param_6 = (float4)0;
+
+    float4 _e33 = clip_1;
+    param_6 = _e33;
+    const float2 _e34 = projective_uv_safe_u0028_vf4_u003b(param_6);
+    return _e34;
 }
 
 void main_1()
 {
     float2 screen = (float2)0;
-    float4 param_6 = (float4)0;
-    float2 mirrored = (float2)0;
     float4 param_7 = (float4)0;
+    float2 mirrored = (float2)0;
+    float4 param_8 = (float4)0;
     float3 reflection_1 = (float3)0;
     float3 transmission_1 = (float3)0;
     float3 color = (float3)0;
-    float3 param_8 = (float3)0;
     float3 param_9 = (float3)0;
     float3 param_10 = (float3)0;
-    float param_11 = (float)0;
-    float4 param_12 = (float4)0;
+    float3 param_11 = (float3)0;
+    float param_12 = (float)0;
+    float4 param_13 = (float4)0;
     float t = (float)0;
-    float3 param_13 = (float3)0;
     float3 param_14 = (float3)0;
-    float param_15 = (float)0;
+    float3 param_15 = (float3)0;
+    float param_16 = (float)0;
     float highlight = (float)0;
 
     float4 _e48 = v_clip_1;
-    param_6 = _e48;
-    const float2 _e49 = projective_uv_u0028_vf4_u003b(param_6);
+    param_7 = _e48;
+    const float2 _e49 = projective_uv_u0028_vf4_u003b(param_7);
     screen = _e49;
     float4 _e50 = v_reflect_clip_1;
-    param_7 = _e50;
-    const float2 _e51 = projective_uv_safe_u0028_vf4_u003b(param_7);
+    param_8 = _e50;
+    const float2 _e51 = projective_uv_safe_u0028_vf4_u003b(param_8);
     mirrored = _e51;
     float2 _e52 = mirrored;
     float4 _e53 = rt_reflection_tex.Sample(rt_screen_smp, _e52);
@@ -217,25 +220,25 @@ void main_1()
     float4 _e56 = rt_transmission_tex.Sample(rt_screen_smp, _e55);
     transmission_1 = _e56.xyz;
     float3 _e58 = reflection_1;
-    param_8 = _e58;
+    param_9 = _e58;
     float3 _e59 = transmission_1;
-    param_9 = _e59;
+    param_10 = _e59;
     float4 _e61 = rt.weights;
-    param_10 = _e61.xyz;
+    param_11 = _e61.xyz;
     float _e65 = rt.weights[3u];
-    param_11 = _e65;
+    param_12 = _e65;
     float4 _e67 = rt.blend;
-    param_12 = _e67;
-    const float3 _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_8, param_9, param_10, param_11, param_12);
+    param_13 = _e67;
+    const float3 _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_9, param_10, param_11, param_12, param_13);
     color = _e68;
     float4 _e70 = frame.camera_pos;
     float3 _e72 = v_world_1;
     float3 _e74 = v_normal_1;
-    param_13 = _e74;
-    param_14 = (_e70.xyz - _e72);
+    param_14 = _e74;
+    param_15 = (_e70.xyz - _e72);
     float _e77 = rt.highlight[3u];
-    param_15 = _e77;
-    const float _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_13, param_14, param_15);
+    param_16 = _e77;
+    const float _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_14, param_15, param_16);
     t = _e78;
     float _e79 = t;
     float4 _e81 = rt_highlight_tex.Sample(rt_highlight_smp, float2(_e79, 0.5));

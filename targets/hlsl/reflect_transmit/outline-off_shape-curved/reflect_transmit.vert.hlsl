@@ -81,12 +81,16 @@ struct VertexOutput_main {
 
 float3 plane_project_u0028_vf3_u003b_vf4_u003b(inout float3 p, inout float4 plane)
 {
-    float3 _e23 = p;
-    float4 _e24 = plane;
+    float s = (float)0;
+
     float4 _e26 = plane;
     float3 _e28 = p;
     float _e31 = plane[3u];
-    return (_e23 - (_e24.xyz * (dot(_e26.xyz, _e28) + _e31)));
+    s = clamp((dot(_e26.xyz, _e28) + _e31), -1e30, 1e30);
+    float3 _e34 = p;
+    float4 _e35 = plane;
+    float _e37 = s;
+    return (_e34 - (_e35.xyz * _e37));
 }
 
 void main_1()
@@ -96,28 +100,28 @@ void main_1()
     float3 param = (float3)0;
     float4 param_1 = (float4)0;
 
-    float4x4 _e26 = object.model;
-    float3 _e27 = in_position_1;
-    world = mul(float4(_e27.x, _e27.y, _e27.z, 1.0), _e26);
-    float4x4 _e34 = frame.view_proj;
-    float4 _e35 = world;
-    clip_ = mul(_e35, _e34);
-    float4 _e37 = clip_;
-    v_clip = _e37;
-    float4x4 _e39 = rt.reflect_view_proj;
-    float4 _e40 = world;
-    param = _e40.xyz;
-    float4 _e43 = rt.plane;
-    param_1 = _e43;
-    const float3 _e44 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
-    v_reflect_clip = mul(float4(_e44.x, _e44.y, _e44.z, 1.0), _e39);
-    float4 _e50 = world;
-    v_world = _e50.xyz;
-    float4x4 _e53 = object.normal_matrix;
-    float3 _e54 = in_normal_1;
-    v_normal = mul(float4(_e54.x, _e54.y, _e54.z, 0.0), _e53).xyz;
-    float4 _e61 = clip_;
-    unnamed.gl_Position = _e61;
+    float4x4 _e28 = object.model;
+    float3 _e29 = in_position_1;
+    world = mul(float4(_e29.x, _e29.y, _e29.z, 1.0), _e28);
+    float4x4 _e36 = frame.view_proj;
+    float4 _e37 = world;
+    clip_ = mul(_e37, _e36);
+    float4 _e39 = clip_;
+    v_clip = _e39;
+    float4x4 _e41 = rt.reflect_view_proj;
+    float4 _e42 = world;
+    param = _e42.xyz;
+    float4 _e45 = rt.plane;
+    param_1 = _e45;
+    const float3 _e46 = plane_project_u0028_vf3_u003b_vf4_u003b(param, param_1);
+    v_reflect_clip = mul(float4(_e46.x, _e46.y, _e46.z, 1.0), _e41);
+    float4 _e52 = world;
+    v_world = _e52.xyz;
+    float4x4 _e55 = object.normal_matrix;
+    float3 _e56 = in_normal_1;
+    v_normal = mul(float4(_e56.x, _e56.y, _e56.z, 0.0), _e55).xyz;
+    float4 _e63 = clip_;
+    unnamed.gl_Position = _e63;
     return;
 }
 

@@ -190,40 +190,43 @@ float2 projective_uv_safe_u0028_vf4_u003b(inout float4 clip_)
 
 float2 projective_uv_u0028_vf4_u003b(inout float4 clip_1)
 {
-    float4 _e33 = clip_1;
-    float _e36 = clip_1[3u];
-    return (((_e33.xy / (_e36).xx) * 0.5) + (0.5).xx);
+    float4 param_6 = (float4)0;
+
+    float4 _e34 = clip_1;
+    param_6 = _e34;
+    const float2 _e35 = projective_uv_safe_u0028_vf4_u003b(param_6);
+    return _e35;
 }
 
 void main_1()
 {
     float2 screen = (float2)0;
-    float4 param_6 = (float4)0;
-    float2 mirrored = (float2)0;
     float4 param_7 = (float4)0;
+    float2 mirrored = (float2)0;
+    float4 param_8 = (float4)0;
     float3 reflection_1 = (float3)0;
     float3 transmission_1 = (float3)0;
     float3 color = (float3)0;
-    float3 param_8 = (float3)0;
     float3 param_9 = (float3)0;
     float3 param_10 = (float3)0;
-    float param_11 = (float)0;
-    float4 param_12 = (float4)0;
+    float3 param_11 = (float3)0;
+    float param_12 = (float)0;
+    float4 param_13 = (float4)0;
     float t = (float)0;
-    float3 param_13 = (float3)0;
     float3 param_14 = (float3)0;
-    float param_15 = (float)0;
+    float3 param_15 = (float3)0;
+    float param_16 = (float)0;
     float highlight = (float)0;
-    uint param_16 = (uint)0;
     uint param_17 = (uint)0;
+    uint param_18 = (uint)0;
 
     float4 _e51 = v_clip_1;
-    param_6 = _e51;
-    const float2 _e52 = projective_uv_u0028_vf4_u003b(param_6);
+    param_7 = _e51;
+    const float2 _e52 = projective_uv_u0028_vf4_u003b(param_7);
     screen = _e52;
     float4 _e53 = v_reflect_clip_1;
-    param_7 = _e53;
-    const float2 _e54 = projective_uv_safe_u0028_vf4_u003b(param_7);
+    param_8 = _e53;
+    const float2 _e54 = projective_uv_safe_u0028_vf4_u003b(param_8);
     mirrored = _e54;
     float2 _e55 = mirrored;
     float4 _e56 = rt_reflection_tex.Sample(rt_screen_smp, _e55);
@@ -232,25 +235,25 @@ void main_1()
     float4 _e59 = rt_transmission_tex.Sample(rt_screen_smp, _e58);
     transmission_1 = _e59.xyz;
     float3 _e61 = reflection_1;
-    param_8 = _e61;
+    param_9 = _e61;
     float3 _e62 = transmission_1;
-    param_9 = _e62;
+    param_10 = _e62;
     float4 _e64 = rt.weights;
-    param_10 = _e64.xyz;
+    param_11 = _e64.xyz;
     float _e68 = rt.weights[3u];
-    param_11 = _e68;
+    param_12 = _e68;
     float4 _e70 = rt.blend;
-    param_12 = _e70;
-    const float3 _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_8, param_9, param_10, param_11, param_12);
+    param_13 = _e70;
+    const float3 _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b(param_9, param_10, param_11, param_12, param_13);
     color = _e71;
     float4 _e73 = frame.camera_pos;
     float3 _e75 = v_world_1;
     float3 _e77 = v_normal_1;
-    param_13 = _e77;
-    param_14 = (_e73.xyz - _e75);
+    param_14 = _e77;
+    param_15 = (_e73.xyz - _e75);
     float _e80 = rt.highlight[3u];
-    param_15 = _e80;
-    const float _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_13, param_14, param_15);
+    param_16 = _e80;
+    const float _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b(param_14, param_15, param_16);
     t = _e81;
     float _e82 = t;
     float4 _e84 = rt_highlight_tex.Sample(rt_highlight_smp, float2(_e82, 0.5));
@@ -262,10 +265,10 @@ void main_1()
     float3 _e93 = color;
     out_color = float4(_e93.x, _e93.y, _e93.z, 1.0);
     uint _e100 = object.outline[0u];
-    param_16 = _e100;
+    param_17 = _e100;
     uint _e103 = object.outline[1u];
-    param_17 = _e103;
-    const uint2 _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_16, param_17);
+    param_18 = _e103;
+    const uint2 _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(param_17, param_18);
     out_id_width = _e104;
     return;
 }

@@ -35,18 +35,40 @@ struct FragmentInput_main {
 float2 mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(inout float3 eye, inout float4 center_, inout float4 axis_u, inout float4 axis_v, inout float weight)
 {
     float3 d = (float3)0;
+    float su = (float)0;
+    float local = (float)0;
+    float sv = (float)0;
+    float local_1 = (float)0;
 
-    float3 _e20 = eye;
-    float4 _e21 = center_;
-    d = (_e20 - _e21.xyz);
-    float3 _e24 = d;
-    float4 _e25 = axis_u;
-    float _e29 = axis_u[3u];
-    float3 _e31 = d;
-    float4 _e32 = axis_v;
-    float _e36 = axis_v[3u];
-    float _e39 = weight;
-    return (float2((dot(_e24, _e25.xyz) / _e29), (dot(_e31, _e32.xyz) / _e36)) * _e39);
+    float3 _e29 = eye;
+    float4 _e30 = center_;
+    d = (_e29 - _e30.xyz);
+    float _e34 = axis_u[3u];
+    if ((_e34 > 1e-20)) {
+        float3 _e36 = d;
+        float4 _e37 = axis_u;
+        float _e41 = axis_u[3u];
+        local = (dot(_e36, _e37.xyz) / _e41);
+    } else {
+        local = 0.0;
+    }
+    float _e43 = local;
+    su = _e43;
+    float _e45 = axis_v[3u];
+    if ((_e45 > 1e-20)) {
+        float3 _e47 = d;
+        float4 _e48 = axis_v;
+        float _e52 = axis_v[3u];
+        local_1 = (dot(_e47, _e48.xyz) / _e52);
+    } else {
+        local_1 = 0.0;
+    }
+    float _e54 = local_1;
+    sv = _e54;
+    float _e55 = su;
+    float _e56 = sv;
+    float _e58 = weight;
+    return clamp((float2(_e55, _e56) * _e58), float2(-1000000.0, -1000000.0), float2(1000000.0, 1000000.0));
 }
 
 void main_1()
@@ -59,26 +81,26 @@ void main_1()
     float param_4 = (float)0;
     float streak = (float)0;
 
-    float2 _e21 = v_uv_1;
-    float4 _e23 = frame.camera_pos;
-    param = _e23.xyz;
-    float4 _e26 = transparent.center_;
-    param_1 = _e26;
-    float4 _e28 = transparent.axis_u;
-    param_2 = _e28;
-    float4 _e30 = transparent.axis_v;
-    param_3 = _e30;
-    float _e33 = transparent.highlight[3u];
-    param_4 = _e33;
-    const float2 _e34 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param, param_1, param_2, param_3, param_4);
-    st = (_e21 + _e34);
-    float2 _e36 = st;
-    float4 _e37 = transparent_streak_tex.Sample(transparent_streak_smp, _e36);
-    streak = _e37.x;
-    float4 _e40 = transparent.highlight;
-    float _e42 = streak;
-    float3 _e43 = (_e40.xyz * _e42);
-    out_color = float4(_e43.x, _e43.y, _e43.z, 0.0);
+    float2 _e26 = v_uv_1;
+    float4 _e28 = frame.camera_pos;
+    param = _e28.xyz;
+    float4 _e31 = transparent.center_;
+    param_1 = _e31;
+    float4 _e33 = transparent.axis_u;
+    param_2 = _e33;
+    float4 _e35 = transparent.axis_v;
+    param_3 = _e35;
+    float _e38 = transparent.highlight[3u];
+    param_4 = _e38;
+    const float2 _e39 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(param, param_1, param_2, param_3, param_4);
+    st = (_e26 + _e39);
+    float2 _e41 = st;
+    float4 _e42 = transparent_streak_tex.Sample(transparent_streak_smp, _e41);
+    streak = _e42.x;
+    float4 _e45 = transparent.highlight;
+    float _e47 = streak;
+    float3 _e48 = (_e45.xyz * _e47);
+    out_color = float4(_e48.x, _e48.y, _e48.z, 0.0);
     return;
 }
 

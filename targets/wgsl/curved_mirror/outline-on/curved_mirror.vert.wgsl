@@ -57,12 +57,16 @@ var curved_highlight_tex: texture_2d<f32>;
 var curved_highlight_smp: sampler;
 
 fn plane_project_u0028_vf3_u003b_vf4_u003b(p: ptr<function, vec3<f32>>, plane: ptr<function, vec4<f32>>) -> vec3<f32> {
-    let _e21 = (*p);
-    let _e22 = (*plane);
+    var s: f32;
+
     let _e24 = (*plane);
     let _e26 = (*p);
     let _e29 = (*plane)[3u];
-    return (_e21 - (_e22.xyz * (dot(_e24.xyz, _e26) + _e29)));
+    s = clamp((dot(_e24.xyz, _e26) + _e29), -1000000000000000000000000000000f, 1000000000000000000000000000000f);
+    let _e32 = (*p);
+    let _e33 = (*plane);
+    let _e35 = s;
+    return (_e32 - (_e33.xyz * _e35));
 }
 
 fn main_1() {
@@ -71,26 +75,26 @@ fn main_1() {
     var param: vec3<f32>;
     var param_1: vec4<f32>;
 
-    let _e24 = object.model;
-    let _e25 = in_position_1;
-    world = (_e24 * vec4<f32>(_e25.x, _e25.y, _e25.z, 1f));
-    let _e31 = world;
-    param = _e31.xyz;
-    let _e34 = curved.plane;
-    param_1 = _e34;
-    let _e35 = plane_project_u0028_vf3_u003b_vf4_u003b((&param), (&param_1));
-    on_plane = _e35;
-    let _e37 = curved.reflect_view_proj;
-    let _e38 = on_plane;
-    v_reflect_clip = (_e37 * vec4<f32>(_e38.x, _e38.y, _e38.z, 1f));
-    let _e44 = world;
-    v_world = _e44.xyz;
-    let _e47 = object.normal_matrix;
-    let _e48 = in_normal_1;
-    v_normal = (_e47 * vec4<f32>(_e48.x, _e48.y, _e48.z, 0f)).xyz;
-    let _e56 = frame.view_proj;
-    let _e57 = world;
-    unnamed.gl_Position = (_e56 * _e57);
+    let _e26 = object.model;
+    let _e27 = in_position_1;
+    world = (_e26 * vec4<f32>(_e27.x, _e27.y, _e27.z, 1f));
+    let _e33 = world;
+    param = _e33.xyz;
+    let _e36 = curved.plane;
+    param_1 = _e36;
+    let _e37 = plane_project_u0028_vf3_u003b_vf4_u003b((&param), (&param_1));
+    on_plane = _e37;
+    let _e39 = curved.reflect_view_proj;
+    let _e40 = on_plane;
+    v_reflect_clip = (_e39 * vec4<f32>(_e40.x, _e40.y, _e40.z, 1f));
+    let _e46 = world;
+    v_world = _e46.xyz;
+    let _e49 = object.normal_matrix;
+    let _e50 = in_normal_1;
+    v_normal = (_e49 * vec4<f32>(_e50.x, _e50.y, _e50.z, 0f)).xyz;
+    let _e58 = frame.view_proj;
+    let _e59 = world;
+    unnamed.gl_Position = (_e58 * _e59);
     return;
 }
 

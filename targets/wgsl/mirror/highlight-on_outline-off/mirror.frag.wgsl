@@ -42,69 +42,113 @@ var<private> out_color: vec4<f32>;
 
 fn mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(eye: ptr<function, vec3<f32>>, center: ptr<function, vec4<f32>>, axis_u: ptr<function, vec4<f32>>, axis_v: ptr<function, vec4<f32>>, weight: ptr<function, f32>) -> vec2<f32> {
     var d: vec3<f32>;
+    var su: f32;
+    var local: f32;
+    var sv: f32;
+    var local_1: f32;
 
-    let _e25 = (*eye);
-    let _e26 = (*center);
-    d = (_e25 - _e26.xyz);
-    let _e29 = d;
-    let _e30 = (*axis_u);
-    let _e34 = (*axis_u)[3u];
-    let _e36 = d;
-    let _e37 = (*axis_v);
-    let _e41 = (*axis_v)[3u];
-    let _e44 = (*weight);
-    return (vec2<f32>((dot(_e29, _e30.xyz) / _e34), (dot(_e36, _e37.xyz) / _e41)) * _e44);
+    let _e37 = (*eye);
+    let _e38 = (*center);
+    d = (_e37 - _e38.xyz);
+    let _e42 = (*axis_u)[3u];
+    if (_e42 > 0.00000000000000000001f) {
+        let _e44 = d;
+        let _e45 = (*axis_u);
+        let _e49 = (*axis_u)[3u];
+        local = (dot(_e44, _e45.xyz) / _e49);
+    } else {
+        local = 0f;
+    }
+    let _e51 = local;
+    su = _e51;
+    let _e53 = (*axis_v)[3u];
+    if (_e53 > 0.00000000000000000001f) {
+        let _e55 = d;
+        let _e56 = (*axis_v);
+        let _e60 = (*axis_v)[3u];
+        local_1 = (dot(_e55, _e56.xyz) / _e60);
+    } else {
+        local_1 = 0f;
+    }
+    let _e62 = local_1;
+    sv = _e62;
+    let _e63 = su;
+    let _e64 = sv;
+    let _e66 = (*weight);
+    return clamp((vec2<f32>(_e63, _e64) * _e66), vec2<f32>(-1000000f, -1000000f), vec2<f32>(1000000f, 1000000f));
 }
 
-fn projective_uv_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e20 = (*clip);
-    let _e23 = (*clip)[3u];
-    return (((_e20.xy / vec2(_e23)) * 0.5f) + vec2(0.5f));
+fn projective_uv_safe_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f32> {
+    var w: f32;
+    var local_2: f32;
+
+    let _e31 = (*clip)[3u];
+    if (_e31 >= 0f) {
+        let _e34 = (*clip)[3u];
+        local_2 = max(_e34, 0.000001f);
+    } else {
+        let _e37 = (*clip)[3u];
+        local_2 = min(_e37, -0.000001f);
+    }
+    let _e39 = local_2;
+    w = _e39;
+    let _e40 = (*clip);
+    let _e42 = w;
+    return ((clamp((_e40.xy / vec2(_e42)), vec2<f32>(-1000000f, -1000000f), vec2<f32>(1000000f, 1000000f)) * 0.5f) + vec2(0.5f));
+}
+
+fn projective_uv_u0028_vf4_u003b(clip_1: ptr<function, vec4<f32>>) -> vec2<f32> {
+    var param: vec4<f32>;
+
+    let _e29 = (*clip_1);
+    param = _e29;
+    let _e30 = projective_uv_safe_u0028_vf4_u003b((&param));
+    return _e30;
 }
 
 fn main_1() {
     var reflected: vec3<f32>;
-    var param: vec4<f32>;
+    var param_1: vec4<f32>;
     var color: vec3<f32>;
     var st: vec2<f32>;
-    var param_1: vec3<f32>;
-    var param_2: vec4<f32>;
+    var param_2: vec3<f32>;
     var param_3: vec4<f32>;
     var param_4: vec4<f32>;
-    var param_5: f32;
+    var param_5: vec4<f32>;
+    var param_6: f32;
     var streak: f32;
 
-    let _e29 = v_clip_1;
-    param = _e29;
-    let _e30 = projective_uv_u0028_vf4_u003b((&param));
-    let _e31 = textureSample(mirror_reflection_tex, mirror_reflection_smp, _e30);
-    reflected = _e31.xyz;
-    let _e34 = object.color;
-    let _e36 = reflected;
-    let _e39 = mirror.surface[0u];
-    color = mix(_e34.xyz, _e36, vec3(_e39));
-    let _e42 = v_uv_1;
-    let _e44 = frame.camera_pos;
-    param_1 = _e44.xyz;
-    let _e47 = mirror.center;
-    param_2 = _e47;
-    let _e49 = mirror.axis_u;
-    param_3 = _e49;
-    let _e51 = mirror.axis_v;
-    param_4 = _e51;
-    let _e54 = mirror.highlight[3u];
-    param_5 = _e54;
-    let _e55 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b((&param_1), (&param_2), (&param_3), (&param_4), (&param_5));
-    st = (_e42 + _e55);
-    let _e57 = st;
-    let _e58 = textureSample(mirror_streak_tex, mirror_streak_smp, _e57);
-    streak = _e58.x;
-    let _e60 = color;
-    let _e62 = mirror.highlight;
-    let _e64 = streak;
-    color = mix(_e60, _e62.xyz, vec3(_e64));
-    let _e67 = color;
-    out_color = vec4<f32>(_e67.x, _e67.y, _e67.z, 1f);
+    let _e37 = v_clip_1;
+    param_1 = _e37;
+    let _e38 = projective_uv_u0028_vf4_u003b((&param_1));
+    let _e39 = textureSample(mirror_reflection_tex, mirror_reflection_smp, _e38);
+    reflected = _e39.xyz;
+    let _e42 = object.color;
+    let _e44 = reflected;
+    let _e47 = mirror.surface[0u];
+    color = mix(_e42.xyz, _e44, vec3(_e47));
+    let _e50 = v_uv_1;
+    let _e52 = frame.camera_pos;
+    param_2 = _e52.xyz;
+    let _e55 = mirror.center;
+    param_3 = _e55;
+    let _e57 = mirror.axis_u;
+    param_4 = _e57;
+    let _e59 = mirror.axis_v;
+    param_5 = _e59;
+    let _e62 = mirror.highlight[3u];
+    param_6 = _e62;
+    let _e63 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b((&param_2), (&param_3), (&param_4), (&param_5), (&param_6));
+    st = (_e50 + _e63);
+    let _e65 = st;
+    let _e66 = textureSample(mirror_streak_tex, mirror_streak_smp, _e65);
+    streak = _e66.x;
+    let _e68 = color;
+    let _e70 = mirror.highlight;
+    let _e72 = streak;
+    color = mix(_e68, _e70.xyz, vec3(_e72));
+    let _e75 = color;
+    out_color = vec4<f32>(_e75.x, _e75.y, _e75.z, 1f);
     return;
 }
 

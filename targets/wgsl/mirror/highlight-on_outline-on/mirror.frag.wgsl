@@ -47,84 +47,128 @@ var<private> out_color: vec4<f32>;
 var<private> out_id_width: vec2<u32>;
 
 fn outline_gbuffer_texel_u0028_u1_u003b_u1_u003b(object_id: ptr<function, u32>, width_px: ptr<function, u32>) -> vec2<u32> {
-    let _e23 = (*object_id);
-    let _e24 = (*width_px);
-    return vec2<u32>(_e23, _e24);
+    let _e31 = (*object_id);
+    let _e32 = (*width_px);
+    return vec2<u32>(_e31, _e32);
 }
 
 fn mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b(eye: ptr<function, vec3<f32>>, center: ptr<function, vec4<f32>>, axis_u: ptr<function, vec4<f32>>, axis_v: ptr<function, vec4<f32>>, weight: ptr<function, f32>) -> vec2<f32> {
     var d: vec3<f32>;
+    var su: f32;
+    var local: f32;
+    var sv: f32;
+    var local_1: f32;
 
-    let _e27 = (*eye);
-    let _e28 = (*center);
-    d = (_e27 - _e28.xyz);
-    let _e31 = d;
-    let _e32 = (*axis_u);
-    let _e36 = (*axis_u)[3u];
-    let _e38 = d;
-    let _e39 = (*axis_v);
-    let _e43 = (*axis_v)[3u];
-    let _e46 = (*weight);
-    return (vec2<f32>((dot(_e31, _e32.xyz) / _e36), (dot(_e38, _e39.xyz) / _e43)) * _e46);
+    let _e39 = (*eye);
+    let _e40 = (*center);
+    d = (_e39 - _e40.xyz);
+    let _e44 = (*axis_u)[3u];
+    if (_e44 > 0.00000000000000000001f) {
+        let _e46 = d;
+        let _e47 = (*axis_u);
+        let _e51 = (*axis_u)[3u];
+        local = (dot(_e46, _e47.xyz) / _e51);
+    } else {
+        local = 0f;
+    }
+    let _e53 = local;
+    su = _e53;
+    let _e55 = (*axis_v)[3u];
+    if (_e55 > 0.00000000000000000001f) {
+        let _e57 = d;
+        let _e58 = (*axis_v);
+        let _e62 = (*axis_v)[3u];
+        local_1 = (dot(_e57, _e58.xyz) / _e62);
+    } else {
+        local_1 = 0f;
+    }
+    let _e64 = local_1;
+    sv = _e64;
+    let _e65 = su;
+    let _e66 = sv;
+    let _e68 = (*weight);
+    return clamp((vec2<f32>(_e65, _e66) * _e68), vec2<f32>(-1000000f, -1000000f), vec2<f32>(1000000f, 1000000f));
 }
 
-fn projective_uv_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e22 = (*clip);
-    let _e25 = (*clip)[3u];
-    return (((_e22.xy / vec2(_e25)) * 0.5f) + vec2(0.5f));
+fn projective_uv_safe_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f32> {
+    var w: f32;
+    var local_2: f32;
+
+    let _e33 = (*clip)[3u];
+    if (_e33 >= 0f) {
+        let _e36 = (*clip)[3u];
+        local_2 = max(_e36, 0.000001f);
+    } else {
+        let _e39 = (*clip)[3u];
+        local_2 = min(_e39, -0.000001f);
+    }
+    let _e41 = local_2;
+    w = _e41;
+    let _e42 = (*clip);
+    let _e44 = w;
+    return ((clamp((_e42.xy / vec2(_e44)), vec2<f32>(-1000000f, -1000000f), vec2<f32>(1000000f, 1000000f)) * 0.5f) + vec2(0.5f));
+}
+
+fn projective_uv_u0028_vf4_u003b(clip_1: ptr<function, vec4<f32>>) -> vec2<f32> {
+    var param: vec4<f32>;
+
+    let _e31 = (*clip_1);
+    param = _e31;
+    let _e32 = projective_uv_safe_u0028_vf4_u003b((&param));
+    return _e32;
 }
 
 fn main_1() {
     var reflected: vec3<f32>;
-    var param: vec4<f32>;
+    var param_1: vec4<f32>;
     var color: vec3<f32>;
     var st: vec2<f32>;
-    var param_1: vec3<f32>;
-    var param_2: vec4<f32>;
+    var param_2: vec3<f32>;
     var param_3: vec4<f32>;
     var param_4: vec4<f32>;
-    var param_5: f32;
+    var param_5: vec4<f32>;
+    var param_6: f32;
     var streak: f32;
-    var param_6: u32;
     var param_7: u32;
+    var param_8: u32;
 
-    let _e33 = v_clip_1;
-    param = _e33;
-    let _e34 = projective_uv_u0028_vf4_u003b((&param));
-    let _e35 = textureSample(mirror_reflection_tex, mirror_reflection_smp, _e34);
-    reflected = _e35.xyz;
-    let _e38 = object.color;
-    let _e40 = reflected;
-    let _e43 = mirror.surface[0u];
-    color = mix(_e38.xyz, _e40, vec3(_e43));
-    let _e46 = v_uv_1;
-    let _e48 = frame.camera_pos;
-    param_1 = _e48.xyz;
-    let _e51 = mirror.center;
-    param_2 = _e51;
-    let _e53 = mirror.axis_u;
-    param_3 = _e53;
-    let _e55 = mirror.axis_v;
-    param_4 = _e55;
-    let _e58 = mirror.highlight[3u];
-    param_5 = _e58;
-    let _e59 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b((&param_1), (&param_2), (&param_3), (&param_4), (&param_5));
-    st = (_e46 + _e59);
-    let _e61 = st;
-    let _e62 = textureSample(mirror_streak_tex, mirror_streak_smp, _e61);
-    streak = _e62.x;
-    let _e64 = color;
-    let _e66 = mirror.highlight;
-    let _e68 = streak;
-    color = mix(_e64, _e66.xyz, vec3(_e68));
-    let _e71 = color;
-    out_color = vec4<f32>(_e71.x, _e71.y, _e71.z, 1f);
-    let _e78 = object.outline[0u];
-    param_6 = _e78;
-    let _e81 = object.outline[1u];
-    param_7 = _e81;
-    let _e82 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b((&param_6), (&param_7));
-    out_id_width = _e82;
+    let _e41 = v_clip_1;
+    param_1 = _e41;
+    let _e42 = projective_uv_u0028_vf4_u003b((&param_1));
+    let _e43 = textureSample(mirror_reflection_tex, mirror_reflection_smp, _e42);
+    reflected = _e43.xyz;
+    let _e46 = object.color;
+    let _e48 = reflected;
+    let _e51 = mirror.surface[0u];
+    color = mix(_e46.xyz, _e48, vec3(_e51));
+    let _e54 = v_uv_1;
+    let _e56 = frame.camera_pos;
+    param_2 = _e56.xyz;
+    let _e59 = mirror.center;
+    param_3 = _e59;
+    let _e61 = mirror.axis_u;
+    param_4 = _e61;
+    let _e63 = mirror.axis_v;
+    param_5 = _e63;
+    let _e66 = mirror.highlight[3u];
+    param_6 = _e66;
+    let _e67 = mirror_streak_offset_u0028_vf3_u003b_vf4_u003b_vf4_u003b_vf4_u003b_f1_u003b((&param_2), (&param_3), (&param_4), (&param_5), (&param_6));
+    st = (_e54 + _e67);
+    let _e69 = st;
+    let _e70 = textureSample(mirror_streak_tex, mirror_streak_smp, _e69);
+    streak = _e70.x;
+    let _e72 = color;
+    let _e74 = mirror.highlight;
+    let _e76 = streak;
+    color = mix(_e72, _e74.xyz, vec3(_e76));
+    let _e79 = color;
+    out_color = vec4<f32>(_e79.x, _e79.y, _e79.z, 1f);
+    let _e86 = object.outline[0u];
+    param_7 = _e86;
+    let _e89 = object.outline[1u];
+    param_8 = _e89;
+    let _e90 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b((&param_7), (&param_8));
+    out_id_width = _e90;
     return;
 }
 

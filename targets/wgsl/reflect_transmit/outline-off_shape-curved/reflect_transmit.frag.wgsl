@@ -169,37 +169,40 @@ fn projective_uv_safe_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f3
 }
 
 fn projective_uv_u0028_vf4_u003b(clip_1: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e32 = (*clip_1);
-    let _e35 = (*clip_1)[3u];
-    return (((_e32.xy / vec2(_e35)) * 0.5f) + vec2(0.5f));
+    var param_6: vec4<f32>;
+
+    let _e33 = (*clip_1);
+    param_6 = _e33;
+    let _e34 = projective_uv_safe_u0028_vf4_u003b((&param_6));
+    return _e34;
 }
 
 fn main_1() {
     var screen: vec2<f32>;
-    var param_6: vec4<f32>;
-    var mirrored: vec2<f32>;
     var param_7: vec4<f32>;
+    var mirrored: vec2<f32>;
+    var param_8: vec4<f32>;
     var reflection_1: vec3<f32>;
     var transmission_1: vec3<f32>;
     var color: vec3<f32>;
-    var param_8: vec3<f32>;
     var param_9: vec3<f32>;
     var param_10: vec3<f32>;
-    var param_11: f32;
-    var param_12: vec4<f32>;
+    var param_11: vec3<f32>;
+    var param_12: f32;
+    var param_13: vec4<f32>;
     var t: f32;
-    var param_13: vec3<f32>;
     var param_14: vec3<f32>;
-    var param_15: f32;
+    var param_15: vec3<f32>;
+    var param_16: f32;
     var highlight: f32;
 
     let _e48 = v_clip_1;
-    param_6 = _e48;
-    let _e49 = projective_uv_u0028_vf4_u003b((&param_6));
+    param_7 = _e48;
+    let _e49 = projective_uv_u0028_vf4_u003b((&param_7));
     screen = _e49;
     let _e50 = v_reflect_clip_1;
-    param_7 = _e50;
-    let _e51 = projective_uv_safe_u0028_vf4_u003b((&param_7));
+    param_8 = _e50;
+    let _e51 = projective_uv_safe_u0028_vf4_u003b((&param_8));
     mirrored = _e51;
     let _e52 = mirrored;
     let _e53 = textureSample(rt_reflection_tex, rt_screen_smp, _e52);
@@ -208,25 +211,25 @@ fn main_1() {
     let _e56 = textureSample(rt_transmission_tex, rt_screen_smp, _e55);
     transmission_1 = _e56.xyz;
     let _e58 = reflection_1;
-    param_8 = _e58;
+    param_9 = _e58;
     let _e59 = transmission_1;
-    param_9 = _e59;
+    param_10 = _e59;
     let _e61 = rt.weights;
-    param_10 = _e61.xyz;
+    param_11 = _e61.xyz;
     let _e65 = rt.weights[3u];
-    param_11 = _e65;
+    param_12 = _e65;
     let _e67 = rt.blend;
-    param_12 = _e67;
-    let _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b((&param_8), (&param_9), (&param_10), (&param_11), (&param_12));
+    param_13 = _e67;
+    let _e68 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b((&param_9), (&param_10), (&param_11), (&param_12), (&param_13));
     color = _e68;
     let _e70 = frame.camera_pos;
     let _e72 = v_world_1;
     let _e74 = v_normal_1;
-    param_13 = _e74;
-    param_14 = (_e70.xyz - _e72);
+    param_14 = _e74;
+    param_15 = (_e70.xyz - _e72);
     let _e77 = rt.highlight[3u];
-    param_15 = _e77;
-    let _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b((&param_13), (&param_14), (&param_15));
+    param_16 = _e77;
+    let _e78 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b((&param_14), (&param_15), (&param_16));
     t = _e78;
     let _e79 = t;
     let _e81 = textureSample(rt_highlight_tex, rt_highlight_smp, vec2<f32>(_e79, 0.5f));

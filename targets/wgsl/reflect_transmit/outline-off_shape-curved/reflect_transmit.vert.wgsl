@@ -62,12 +62,16 @@ var rt_highlight_tex: texture_2d<f32>;
 var rt_highlight_smp: sampler;
 
 fn plane_project_u0028_vf3_u003b_vf4_u003b(p: ptr<function, vec3<f32>>, plane: ptr<function, vec4<f32>>) -> vec3<f32> {
-    let _e23 = (*p);
-    let _e24 = (*plane);
+    var s: f32;
+
     let _e26 = (*plane);
     let _e28 = (*p);
     let _e31 = (*plane)[3u];
-    return (_e23 - (_e24.xyz * (dot(_e26.xyz, _e28) + _e31)));
+    s = clamp((dot(_e26.xyz, _e28) + _e31), -1000000000000000000000000000000f, 1000000000000000000000000000000f);
+    let _e34 = (*p);
+    let _e35 = (*plane);
+    let _e37 = s;
+    return (_e34 - (_e35.xyz * _e37));
 }
 
 fn main_1() {
@@ -76,28 +80,28 @@ fn main_1() {
     var param: vec3<f32>;
     var param_1: vec4<f32>;
 
-    let _e26 = object.model;
-    let _e27 = in_position_1;
-    world = (_e26 * vec4<f32>(_e27.x, _e27.y, _e27.z, 1f));
-    let _e34 = frame.view_proj;
-    let _e35 = world;
-    clip = (_e34 * _e35);
-    let _e37 = clip;
-    v_clip = _e37;
-    let _e39 = rt.reflect_view_proj;
-    let _e40 = world;
-    param = _e40.xyz;
-    let _e43 = rt.plane;
-    param_1 = _e43;
-    let _e44 = plane_project_u0028_vf3_u003b_vf4_u003b((&param), (&param_1));
-    v_reflect_clip = (_e39 * vec4<f32>(_e44.x, _e44.y, _e44.z, 1f));
-    let _e50 = world;
-    v_world = _e50.xyz;
-    let _e53 = object.normal_matrix;
-    let _e54 = in_normal_1;
-    v_normal = (_e53 * vec4<f32>(_e54.x, _e54.y, _e54.z, 0f)).xyz;
-    let _e61 = clip;
-    unnamed.gl_Position = _e61;
+    let _e28 = object.model;
+    let _e29 = in_position_1;
+    world = (_e28 * vec4<f32>(_e29.x, _e29.y, _e29.z, 1f));
+    let _e36 = frame.view_proj;
+    let _e37 = world;
+    clip = (_e36 * _e37);
+    let _e39 = clip;
+    v_clip = _e39;
+    let _e41 = rt.reflect_view_proj;
+    let _e42 = world;
+    param = _e42.xyz;
+    let _e45 = rt.plane;
+    param_1 = _e45;
+    let _e46 = plane_project_u0028_vf3_u003b_vf4_u003b((&param), (&param_1));
+    v_reflect_clip = (_e41 * vec4<f32>(_e46.x, _e46.y, _e46.z, 1f));
+    let _e52 = world;
+    v_world = _e52.xyz;
+    let _e55 = object.normal_matrix;
+    let _e56 = in_normal_1;
+    v_normal = (_e55 * vec4<f32>(_e56.x, _e56.y, _e56.z, 0f)).xyz;
+    let _e63 = clip;
+    unnamed.gl_Position = _e63;
     return;
 }
 

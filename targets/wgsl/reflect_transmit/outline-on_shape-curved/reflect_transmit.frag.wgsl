@@ -181,39 +181,42 @@ fn projective_uv_safe_u0028_vf4_u003b(clip: ptr<function, vec4<f32>>) -> vec2<f3
 }
 
 fn projective_uv_u0028_vf4_u003b(clip_1: ptr<function, vec4<f32>>) -> vec2<f32> {
-    let _e33 = (*clip_1);
-    let _e36 = (*clip_1)[3u];
-    return (((_e33.xy / vec2(_e36)) * 0.5f) + vec2(0.5f));
+    var param_6: vec4<f32>;
+
+    let _e34 = (*clip_1);
+    param_6 = _e34;
+    let _e35 = projective_uv_safe_u0028_vf4_u003b((&param_6));
+    return _e35;
 }
 
 fn main_1() {
     var screen: vec2<f32>;
-    var param_6: vec4<f32>;
-    var mirrored: vec2<f32>;
     var param_7: vec4<f32>;
+    var mirrored: vec2<f32>;
+    var param_8: vec4<f32>;
     var reflection_1: vec3<f32>;
     var transmission_1: vec3<f32>;
     var color: vec3<f32>;
-    var param_8: vec3<f32>;
     var param_9: vec3<f32>;
     var param_10: vec3<f32>;
-    var param_11: f32;
-    var param_12: vec4<f32>;
+    var param_11: vec3<f32>;
+    var param_12: f32;
+    var param_13: vec4<f32>;
     var t: f32;
-    var param_13: vec3<f32>;
     var param_14: vec3<f32>;
-    var param_15: f32;
+    var param_15: vec3<f32>;
+    var param_16: f32;
     var highlight: f32;
-    var param_16: u32;
     var param_17: u32;
+    var param_18: u32;
 
     let _e51 = v_clip_1;
-    param_6 = _e51;
-    let _e52 = projective_uv_u0028_vf4_u003b((&param_6));
+    param_7 = _e51;
+    let _e52 = projective_uv_u0028_vf4_u003b((&param_7));
     screen = _e52;
     let _e53 = v_reflect_clip_1;
-    param_7 = _e53;
-    let _e54 = projective_uv_safe_u0028_vf4_u003b((&param_7));
+    param_8 = _e53;
+    let _e54 = projective_uv_safe_u0028_vf4_u003b((&param_8));
     mirrored = _e54;
     let _e55 = mirrored;
     let _e56 = textureSample(rt_reflection_tex, rt_screen_smp, _e55);
@@ -222,25 +225,25 @@ fn main_1() {
     let _e59 = textureSample(rt_transmission_tex, rt_screen_smp, _e58);
     transmission_1 = _e59.xyz;
     let _e61 = reflection_1;
-    param_8 = _e61;
+    param_9 = _e61;
     let _e62 = transmission_1;
-    param_9 = _e62;
+    param_10 = _e62;
     let _e64 = rt.weights;
-    param_10 = _e64.xyz;
+    param_11 = _e64.xyz;
     let _e68 = rt.weights[3u];
-    param_11 = _e68;
+    param_12 = _e68;
     let _e70 = rt.blend;
-    param_12 = _e70;
-    let _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b((&param_8), (&param_9), (&param_10), (&param_11), (&param_12));
+    param_13 = _e70;
+    let _e71 = reflect_transmit_blend_u0028_vf3_u003b_vf3_u003b_vf3_u003b_f1_u003b_vf4_u003b((&param_9), (&param_10), (&param_11), (&param_12), (&param_13));
     color = _e71;
     let _e73 = frame.camera_pos;
     let _e75 = v_world_1;
     let _e77 = v_normal_1;
-    param_13 = _e77;
-    param_14 = (_e73.xyz - _e75);
+    param_14 = _e77;
+    param_15 = (_e73.xyz - _e75);
     let _e80 = rt.highlight[3u];
-    param_15 = _e80;
-    let _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b((&param_13), (&param_14), (&param_15));
+    param_16 = _e80;
+    let _e81 = curvature_highlight_coord_u0028_vf3_u003b_vf3_u003b_f1_u003b((&param_14), (&param_15), (&param_16));
     t = _e81;
     let _e82 = t;
     let _e84 = textureSample(rt_highlight_tex, rt_highlight_smp, vec2<f32>(_e82, 0.5f));
@@ -252,10 +255,10 @@ fn main_1() {
     let _e93 = color;
     out_color = vec4<f32>(_e93.x, _e93.y, _e93.z, 1f);
     let _e100 = object.outline[0u];
-    param_16 = _e100;
+    param_17 = _e100;
     let _e103 = object.outline[1u];
-    param_17 = _e103;
-    let _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b((&param_16), (&param_17));
+    param_18 = _e103;
+    let _e104 = outline_gbuffer_texel_u0028_u1_u003b_u1_u003b((&param_17), (&param_18));
     out_id_width = _e104;
     return;
 }
