@@ -314,3 +314,58 @@ def test_names_the_file_system_refuses_and_symlink_loops(tmp_path):
     assert not (tmp_path / "o").exists() or not list((tmp_path / "o").rglob("*.spv"))
     p = _compile(tmp_path / ("n" * 300 + ".frag"), tmp_path / "o", cache, "1", env={"TOONFLECT_DEBUG": "1"})
     assert p.returncode != 0 and "Traceback" in p.stderr and "File name too long" in p.stderr
+
+
+# ----------------------------------------------------------------------------- bad input
+FRAG_BODY = "layout(location = 0) out vec4 o;\nvoid main() { o = vec4(Q); }\n"
+
+
+@pytest.mark.parametrize("spec, why", [
+    ("Q=1\nvoid junk(){}", "the value contains a line break"),
+    ("Q=1\r", "the value contains a line break"),
+    ("Q\n", "is not a valid macro name"),
+    ("Q=#line 1", "starts with '#'"),
+    ("Q=  #x", "starts with '#'"),
+    ("Q=1\\", "ends with a backslash"),
+    ("Q=1 /* x", "opens a /* comment"),
+    ("1Q=1", "is not a valid macro name"),
+])
+def test_define_that_would_leave_its_line_is_refused_naming_the_flag(tmp_path, spec, why):
+    (tmp_path / "s.frag").write_text("#version 450\n" + FRAG_BODY)
+    p = toonflect("compile", tmp_path / "s.frag", "--out", tmp_path / "o", "-D", spec,
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")})
+    line = _one_line_error(p, why)
+    assert line.startswith("-D '")
+    assert not (tmp_path / "o").exists()
+
+
+def test_define_with_nul_is_refused():
+    from toonflect.errors import UsageError
+    from toonflect.preprocess import parse_define
+    with pytest.raises(UsageError, match=r"-D 'Q=a\\x00b': the value contains a NUL"):
+        parse_define("Q=a\0b")
+    assert parse_define("Q=1 /* ok */ + 2") == ("Q", "1 /* ok */ + 2")
+
+
+def test_empty_targets_list_is_a_usage_error(tmp_path):
+    (tmp_path / "s.frag").write_text("#version 450\n" + FRAG_BODY)
+    for spec in ("", ",", " , "):
+        p = toonflect("compile", tmp_path / "s.frag", "--out", tmp_path / "o", "--targets", spec, "-D", "Q=1")
+        _one_line_error(p, "--targets: empty list")
+    _one_line_error(toonflect("build", "--targets", "", "--out", tmp_path / "b"), "--targets: empty list")
+    assert not (tmp_path / "o").exists() and not (tmp_path / "b").exists()
+
+
+def test_utf8_bom_is_dropped_in_stages_and_includes_with_columns_kept(tmp_path):
+    bom = "\ufeff"
+    (tmp_path / "inc.glsl").write_text(bom + "float f() { return 0.5; }\n", encoding="utf-8")
+    (tmp_path / "s.frag").write_text(bom + '#version 450\n#extension GL_GOOGLE_include_directive : require\n'
+                                     '#include "inc.glsl"\n' + FRAG_BODY.replace("Q", "f()"), encoding="utf-8")
+    env = {"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}
+    toonflect("compile", tmp_path / "s.frag", "--out", tmp_path / "o", check=0, env=env)
+    (tmp_path / "plain.frag").write_text((tmp_path / "s.frag").read_text(encoding="utf-8")[1:])
+    toonflect("compile", tmp_path / "plain.frag", "--out", tmp_path / "p", check=0, env=env)
+    assert (tmp_path / "o/spirv/s.frag.spv").read_bytes() == (tmp_path / "p/spirv/plain.frag.spv").read_bytes()
+    (tmp_path / "e.frag").write_text(bom + "#version 450\nvoid main() { zz = 1; }\n", encoding="utf-8")
+    p = toonflect("compile", tmp_path / "e.frag", "--out", tmp_path / "q", "--targets", "spirv", env=env, check=1)
+    assert "e.frag:2:15: error: undeclared identifier 'zz'" in p.stderr and "#version" not in p.stderr

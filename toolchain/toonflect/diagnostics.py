@@ -26,7 +26,7 @@ def _source_lines(path: str) -> tuple[str, ...]:
     if not p.is_absolute():
         p = ROOT / p if (ROOT / p).exists() else Path.cwd() / p
     try:
-        return tuple(p.read_text(encoding="utf-8").splitlines())
+        return tuple(p.read_text(encoding="utf-8-sig").splitlines())    # as preprocess reads it
     except OSError:
         return ()
 

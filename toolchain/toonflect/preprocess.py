@@ -8,7 +8,11 @@ Contract
   including a file that is still being included is an include cycle and an error.
 - The output keeps every line's origin with `#line N "path"` directives
   (GL_GOOGLE_cpp_style_line_directive), so glslang reports errors at the canonical file and
-  line. Defines are inserted right after `#version`, in sorted order.
+  line. Defines are inserted right after `#version`, in sorted order, one line each: a name
+  or value that would not stay on its line (a line break, NUL, a leading `#`, a trailing
+  backslash, an open `/*`) is a UsageError naming the flag (`check_define`).
+- A UTF-8 byte order mark at the start of a file is dropped (editors write one; it is not
+  part of the text), so it never reads as "missing #version" and columns stay right.
 - An `#include` inside a region that `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else` make inactive
   (given the -D defines and the `#define`/`#undef` lines met so far) is not resolved: it
   becomes an empty line. A condition this module cannot evaluate (a function-like macro, an
@@ -40,11 +44,37 @@ class Flattened:
 
 
 def parse_define(spec: str) -> tuple[str, str]:
-    """`NAME` or `NAME=VALUE` from the command line."""
+    """`NAME` or `NAME=VALUE` from the command line (checked by `check_define`)."""
     name, _, value = spec.partition("=")
-    if not _DEFINE_NAME.match(name):
-        raise UsageError(f"-D {spec}: '{name}' is not a valid macro name")
-    return name, value if value else "1"
+    value = value if value else "1"
+    check_define(name, value, f"-D {_escaped(spec)}")
+    return name, value
+
+
+def _escaped(text: str) -> str:
+    return "'" + text.encode("unicode_escape", "backslashreplace").decode("ascii").replace("'", "\\'") + "'"
+
+
+def check_define(name: str, value: str, where: str) -> None:
+    """A define becomes the one line `#define NAME VALUE` after `#version`: a UsageError
+    (naming `where`) for a name that is not an identifier, or a value that would not stay
+    on that line or would hide the lines after it: a line break or NUL, a `#` starting it,
+    a trailing backslash (a line continuation), an unterminated `/*` comment."""
+    if not _DEFINE_NAME.fullmatch(name):
+        raise UsageError(f"{where}: {_escaped(name)} is not a valid macro name")
+    why = None
+    if any(c in value for c in "\n\r\v\f\x85\u2028\u2029"):
+        why = "contains a line break (a define is one line)"
+    elif "\0" in value:
+        why = "contains a NUL character"
+    elif value.lstrip().startswith("#"):
+        why = "starts with '#' (a directive cannot be a define's value)"
+    elif value.endswith("\\"):
+        why = "ends with a backslash (it would continue onto the next line)"
+    elif value.rfind("/*") > value.rfind("*/"):
+        why = "opens a /* comment it does not close"
+    if why:
+        raise UsageError(f"{where}: the value {why}")
 
 
 _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*(?://.*)?$")
@@ -184,7 +214,8 @@ def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str], root:
         files.append(file)
         name = display(file)
         try:
-            lines = file.read_text(encoding="utf-8").splitlines()
+            text = file.read_text(encoding="utf-8")
+            lines = text.removeprefix("\ufeff").splitlines()     # a UTF-8 BOM is not text
         except UnicodeDecodeError as e:
             raise CompileError(diagnostics=[Diagnostic(name, None, None, f"not UTF-8 text ({e.reason})")])
         except OSError as e:
@@ -233,6 +264,8 @@ def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str], root:
 
     if not path.is_file():
         raise UsageError(f"{display(path)}: no such file")
+    for key in sorted(defines):
+        check_define(key, defines[key], f"define {key}")
     emit_file(path, top=True)
     return Flattened("\n".join(out) + "\n", files)
 

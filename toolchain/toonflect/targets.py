@@ -37,9 +37,13 @@ def load_all() -> dict[str, Target]:
 
 
 def parse_targets(spec: str | None, known: dict[str, Target]) -> list[str]:
-    if not spec:
+    """`--targets LIST`: None (not given) is every target; an empty list is a usage error."""
+    if spec is None:
         return list(known)
     names = [s.strip() for s in spec.split(",") if s.strip()]
+    if not names:
+        raise UsageError(f"--targets: empty list {spec!r} (give one or more of: {', '.join(known)}; "
+                         f"leave the option out for all)")
     for n in names:
         if n not in known:
             raise UsageError(f"--targets: unknown target '{n}' (known: {', '.join(known)})")
