@@ -369,3 +369,70 @@ def test_utf8_bom_is_dropped_in_stages_and_includes_with_columns_kept(tmp_path):
     (tmp_path / "e.frag").write_text(bom + "#version 450\nvoid main() { zz = 1; }\n", encoding="utf-8")
     p = toonflect("compile", tmp_path / "e.frag", "--out", tmp_path / "q", "--targets", "spirv", env=env, check=1)
     assert "e.frag:2:15: error: undeclared identifier 'zz'" in p.stderr and "#version" not in p.stderr
+
+
+# ----------------------------------------------------------------------------- concurrency
+def _popen(args, cache):
+    return subprocess.Popen([sys.executable, "-m", "toonflect", *map(str, args)], cwd=ROOT,
+                            env=dict(os.environ, TOONFLECT_CACHE_DIR=str(cache)),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _wait_for(proc, text, timeout=60):
+    """Read stderr lines until one contains `text`."""
+    import select
+    import time
+    end = time.time() + timeout
+    while time.time() < end:
+        r, _, _ = select.select([proc.stderr], [], [], 0.5)
+        if r:
+            line = proc.stderr.readline()
+            if text in line:
+                return line
+            assert line or proc.poll() is None, "ended without saying it waits"
+    raise AssertionError(f"no {text!r} within {timeout} s")
+
+
+def test_two_compiles_into_one_folder_serialise_on_its_lock(tmp_path):
+    import fcntl
+    cache = tmp_path / "cache"
+    a, b = _stage_tree(tmp_path / "a", 4), _stage_tree(tmp_path / "b", 3)
+    refs = {}
+    for name, src, k in (("A", a, "1.0"), ("B", b, "2.0")):
+        assert _compile(src, tmp_path / f"ref{name}", cache, k).returncode == 0
+        refs[name] = _files(tmp_path / f"ref{name}")
+    out = tmp_path / "out"
+    out.mkdir()
+    fd = os.open(out, os.O_RDONLY | os.O_DIRECTORY)       # another writer holds the folder
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    procs = [_popen(["compile", src, "--out", out, "-D", f"K={k}"], cache) for src, k in ((a, "1.0"), (b, "2.0"))]
+    for p in procs:
+        assert "waiting for another toonflect run that writes into" in _wait_for(p, "waiting")
+    assert not (out / "manifest.json").exists()           # nobody wrote while the lock was held
+    os.close(fd)
+    for p in procs:
+        p.communicate(timeout=120)
+        assert p.returncode == 0
+    assert assert_consistent(out) == "complete"
+    assert _files(out) in (refs["A"], refs["B"])
+    for _ in range(3):                                      # free races: each ends whole, one wins
+        procs = [_popen(["compile", src, "--out", out, "-D", f"K={k}"], cache) for src, k in ((a, "1.0"), (b, "2.0"))]
+        for p in procs:
+            _, err = p.communicate(timeout=120)
+            assert p.returncode == 0, err
+        assert assert_consistent(out) == "complete"
+        assert _files(out) in (refs["A"], refs["B"])
+
+
+def test_two_builds_into_one_out_never_mix(shader_tree, tmp_path):
+    cache, out = tmp_path / "cache", tmp_path / "out"
+    base = ["build", "--shaders", shader_tree / "shaders", "--include", shader_tree / "include",
+            "--targets", "spirv,wgsl", "--out", out]
+    procs = [_popen(base + ["--features", "outline=on"], cache), _popen(base + ["--features", "outline=off"], cache)]
+    for p in procs:
+        _, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err
+    assert assert_consistent(out) == "complete"
+    doc = json.loads((out / "manifest.json").read_text())
+    feats = {v["features"].get("outline") for t in doc["techniques"].values() for v in t["variants"].values()}
+    assert len(feats - {None}) == 1, feats          # one build's pack, whole
