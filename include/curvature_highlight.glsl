@@ -10,7 +10,10 @@
    V = normalize(to_eye), to_eye the vector from the fragment to the eye.
    Domain: finite vectors and offset. A zero (or nearly zero, |x|^2 <= 1e-20) normal or
    to_eye (a degenerate normal, the eye exactly on the fragment) counts as N.V = 0, so
-   t = clamp(offset, 0, 1). Always in [0, 1], never NaN. */
+   t = clamp(offset, 0, 1). Always in [0, 1], never NaN.
+   Accuracy for |normal|^2, |to_eye|^2 in (1e-19, 1e36): within 8 ulp of float64 beyond what
+   rounding the inputs by one ulp makes: 4, plus the 2 ulp that inversesqrt may be off in
+   each of the two normalizations (docs/figures/math.md). */
 float curvature_highlight_coord(vec3 normal, vec3 to_eye, float offset) {
     float n_dot_v = dot(safe_normalize(normal), safe_normalize(to_eye));
     return clamp(n_dot_v + offset, 0.0, 1.0);
