@@ -401,3 +401,16 @@ def test_render_validation_prints_the_messages_and_fails(tmp_path):
     p = toonflect("render", "--scene", "toon-basics", "--runtime", "vulkan-spirv", "--validation",
                   "--out", tmp_path / "c", check=0)                      # the real pack: clean
     assert "validation message" not in p.stderr
+
+
+def test_reference_thresholds_keep_every_canonical_frame_bit_exact():
+    """A runtime-level override ([runtime.<rt>.reference]) applies to every scene, and no
+    reference threshold lets a single pixel differ at a canonical scene's size."""
+    from toonflect_harness import compare
+    th = compare.load_thresholds(ROOT / "tests" / "golden" / "thresholds.toml")
+    assert compare.limits_for(th, "toon-basics", "gles-glsl300es", "reference")["frac_over"] == 5e-6
+    assert compare.limits_for(th, "toon-basics", "vulkan-wgsl", "reference")["frac_over"] == 0.0
+    for scene in SCENES:
+        w, h = resolve_scene(scene).size
+        for rt in ALL:
+            assert compare.limits_for(th, scene, rt, "reference")["frac_over"] * w * h < 1, (scene, rt)

@@ -128,7 +128,9 @@ def load_thresholds(path: Path) -> dict:
 
 
 def limits_for(th: dict, scene: str, runtime: str, kind: str) -> dict:
+    """[default.<kind>], then [runtime.<runtime>.<kind>], then [scene.<scene>.runtime.<runtime>.<kind>]."""
     out = dict(th["default"][kind])
+    out.update(th.get("runtime", {}).get(runtime, {}).get(kind, {}))
     out.update(th.get("scene", {}).get(scene, {}).get("runtime", {}).get(runtime, {}).get(kind, {}))
     missing = [m for m in METRICS + ("pixel_threshold",) if m not in out]
     if missing:
