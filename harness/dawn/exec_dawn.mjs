@@ -327,17 +327,21 @@ async function main() {
         usage |= U.COPY_SRC;
       }
       if (!usage) usage = U.TEXTURE_BINDING;
+      // a cube: 6 array layers (+X -X +Y -Y +Z -Z), viewed as a cube (compatibility mode
+      // fixes the view dimension at creation)
+      const faces = d.cube ? 6 : 1;
       const tex = await scoped(`texture '${name}'`, () => device.createTexture({ label: name,
-        size: [d.width, d.height], format: d.format, usage }));
+        size: [d.width, d.height, faces], format: d.format, usage,
+        ...(d.cube ? { textureBindingViewDimension: 'cube' } : {}) }));
       if (d.data) {
         if (f.depth) fail(`texture '${name}': depth32float cannot be given data (WebGPU cannot copy into the depth aspect of depth32float)`);
         const bytes = blob(d.data, `texture '${name}'`);
-        const need = d.width * d.height * f.bytes;
+        const need = faces * d.width * d.height * f.bytes;
         if (bytes.length < need) {
-          fail(`texture '${name}': ${d.data} has ${bytes.length} bytes, ${d.width}x${d.height} ${d.format} needs ${need}`);
+          fail(`texture '${name}': ${d.data} has ${bytes.length} bytes, ${d.width}x${d.height}${d.cube ? ' x 6 faces' : ''} ${d.format} needs ${need}`);
         }
         await scoped(`texture '${name}' upload`, () => device.queue.writeTexture({ texture: tex },
-          bytes, { bytesPerRow: d.width * f.bytes, rowsPerImage: d.height }, [d.width, d.height]));
+          bytes, { bytesPerRow: d.width * f.bytes, rowsPerImage: d.height }, [d.width, d.height, faces]));
       }
       gpuTextures[name] = tex;
     }
@@ -462,7 +466,9 @@ async function main() {
       }
       return out;
     });
-    const layout = device.createPipelineLayout({ label: name, bindGroupLayouts: bgls });
+    // push constants: WGSL var<immediate>, Dawn's immediate data (not core WebGPU)
+    const layout = device.createPipelineLayout({ label: name, bindGroupLayouts: bgls,
+      immediateSize: (p.push_constants && p.push_constants.size) || 0 });
     let desc;
     if (p.compute) {
       desc = { label: name, layout, compute: { module: gpuModules[p.compute],
@@ -509,7 +515,8 @@ async function main() {
   // One view per texture, used by every binding and attachment (compatibility mode refuses
   // different views of one texture in a draw; one view also saves the objects).
   const views = {};
-  const textureView = (name) => (views[name] ??= gpuTextures[name].createView({ label: name }));
+  const textureView = (name) => (views[name] ??= gpuTextures[name].createView({ label: name,
+    ...(textures[name].cube ? { dimension: 'cube' } : {}) }));
 
   // --- bind groups, cached by (pipeline, group, resources): built once, reused every frame
   const bgCache = new Map();
@@ -560,6 +567,10 @@ async function main() {
     }
     pe.setPipeline(gp.pipeline);
     gp.groups.forEach((_, gi) => pe.setBindGroup(gi, bindGroup(d.pipeline, gi, bmap, w)));
+    if (d.push_constants) {
+      const data = blob(d.push_constants, `${w} push_constants`);
+      pe.setImmediates(0, new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+    }
   }
 
   function encodePass(enc, p, pi, fi, where) {

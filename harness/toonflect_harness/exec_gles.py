@@ -15,7 +15,11 @@ compiled exactly as shipped (naga's GLSL writer output). naga writes no binding 
   [set, binding] and a GL sampler object for `sampler` [set, binding] (filter, address).
   `sampler` may be null or absent (texelFetch-only textures): the unit then has no sampler object
   and the texture's own nearest/clamp parameters apply;
-* vertex attributes use the locations of the FrameScript (naga writes layout(location)).
+* vertex attributes use the locations of the FrameScript (naga writes layout(location));
+* push constants: naga writes them as one plain struct uniform (the entry's
+  `push_constant.name`, e.g. `_immediates_binding_fs`); each of `push_constant.members`
+  (`name`, `offset`, `type` as in the manifest: f32/i32/u32 scalars and vectors,
+  mat4x4<f32>) is set with glUniform* from the draw's `push_constants` bytes at its offset.
 
 Orientation. naga's GLSL writer keeps the Vulkan clip-space y (it undoes the y flip of its SPIR-V
 reader) and remaps z to [-1, 1]. So GL window y equals the Vulkan framebuffer row: glReadPixels
@@ -288,9 +292,18 @@ def _block_names(src: str) -> dict:
     return names
 
 
+# push constant member type (manifest spelling) -> (glUniform* setter, element dtype, count)
+_PUSH_SETTERS = {
+    **{f"vec{n}<{t}>" if n > 1 else t: (f"glUniform{n}{c}v", d, n)
+       for n in (1, 2, 3, 4) for t, c, d in (("f32", "f", "<f4"), ("i32", "i", "<i4"), ("u32", "ui", "<u4"))},
+    "mat4x4<f32>": ("glUniformMatrix4fv", "<f4", 16),
+}
+
+
 class _Program:
-    def __init__(self, handle, ubo_points, units):
+    def __init__(self, handle, ubo_points, units, push=()):
         self.handle = handle
+        self.push = list(push)            # [(location, type, offset)] of push constant members
         self.ubo_points = ubo_points      # [(point, (set, binding))]
         self.units = units                # [(unit, (set, binding) texture, (set, binding) | None sampler)]
 
@@ -351,29 +364,36 @@ class _GlesRun:
         for name, t in self.fs.get("textures", {}).items():
             ifmt, fmt, typ, bpp = _lookup(self.t["tex"], t["format"], f"texture format of {name!r}")
             w, h = int(t["width"]), int(t["height"])
+            # a cube: GL_TEXTURE_CUBE_MAP, face i of the data (+X -X +Y -Y +Z -Z, Vulkan's
+            # order) to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, the same face and (s, t) math
+            target = gl.GL_TEXTURE_CUBE_MAP if t.get("cube") else gl.GL_TEXTURE_2D
+            faces = 6 if t.get("cube") else 1
             tex = int(gl.glGenTextures(1))
             self.objects["tex"].append(tex)
-            gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
-            gl.glTexStorage2D(gl.GL_TEXTURE_2D, 1, ifmt, w, h)
+            gl.glBindTexture(target, tex)
+            gl.glTexStorage2D(target, 1, ifmt, w, h)
             # Complete without a sampler object (integer and depth textures need nearest).
-            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
-            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE)
-            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LEVEL, 0)
+            gl.glTexParameteri(target, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(target, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
+            gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE)
+            gl.glTexParameteri(target, gl.GL_TEXTURE_MAX_LEVEL, 0)
             if t.get("data"):
                 data = self.blob(t["data"])
-                if len(data) != w * h * bpp:
+                if len(data) != faces * w * h * bpp:
                     raise ExecutorError(f"gles: texture {name!r}: data is {len(data)} bytes, "
-                                        f"{t['format']} {w}x{h} needs {w * h * bpp}")
+                                        f"{t['format']} {w}x{h}{' x 6 faces' if faces == 6 else ''} "
+                                        f"needs {faces * w * h * bpp}")
             else:
-                data = bytes(w * h * bpp)   # glTexStorage2D leaves it undefined: zeros, as elsewhere
+                data = bytes(faces * w * h * bpp)   # glTexStorage2D leaves it undefined: zeros, as elsewhere
             # FrameScript rows are top to bottom, row 0 = v 0; GL's first row is t 0: as is.
             # A typed array matching `typ`, so PyOpenGL passes the bytes through unconverted.
             dtype = {gl.GL_UNSIGNED_BYTE: np.uint8, gl.GL_UNSIGNED_INT: np.uint32,
                      gl.GL_FLOAT: np.float32}[typ]
-            gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, w, h, fmt, typ,
-                               np.frombuffer(data, dtype).copy())
+            face = w * h * bpp
+            for i in range(faces):
+                gl.glTexSubImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i if faces == 6 else gl.GL_TEXTURE_2D,
+                                   0, 0, 0, w, h, fmt, typ, np.frombuffer(data[i * face:(i + 1) * face], dtype).copy())
             self.check(f"creating texture {name!r}")
             self.textures[name] = (tex, t)
 
@@ -463,7 +483,16 @@ class _GlesRun:
         gl.glUseProgram(prog)
         points: dict = {}
         units: dict = {}
+        push = []
         for sh, entry, path, src in (vs, fsh):
+            pc = entry.get("push_constant")
+            for m in (pc or {}).get("members", []):
+                if m["type"] not in _PUSH_SETTERS:
+                    raise ExecutorError(f"gles: pipeline {pname!r}: push constant member {m['name']!r} has "
+                                        f"type {m['type']}, not one of {', '.join(_PUSH_SETTERS)}")
+                loc = gl.glGetUniformLocation(prog, f"{pc['name']}.{m['name']}")
+                if loc >= 0:
+                    push.append((loc, m["type"], int(m["offset"])))
             blocks = _block_names(src)
             for ub in entry.get("uniform_blocks", []):
                 name = ub["name"]
@@ -492,7 +521,7 @@ class _GlesRun:
         gl.glUseProgram(0)
         self.check(f"linking pipeline {pname!r}")
         return _Program(prog, [(pt, sb) for sb, pt in points.items()],
-                        [(u, t, s) for (t, s), u in units.items()])
+                        [(u, t, s) for (t, s), u in units.items()], push)
 
     def create_programs(self):
         cache: dict = {}
@@ -628,7 +657,7 @@ class _GlesRun:
             tname = get(tex_sb, "texture")
             tex, _ = self.texture(tname, f"binding of pipeline {pname!r}")
             gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
-            gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+            gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP if self.textures[tname][1].get("cube") else gl.GL_TEXTURE_2D, tex)
             if smp_sb is not None:
                 sname = get(smp_sb, "sampler")
                 if sname not in self.samplers:
@@ -637,6 +666,23 @@ class _GlesRun:
             else:
                 gl.glBindSampler(unit, 0)
         gl.glActiveTexture(gl.GL_TEXTURE0)
+
+    def set_push_constants(self, prog: _Program, draw, pname):
+        if not prog.push:
+            return
+        if not draw.get("push_constants"):
+            raise ExecutorError(f"gles: draw of pipeline {pname!r} gives no push_constants, which the shader uses")
+        data = self.blob(draw["push_constants"])
+        for loc, ty, off in prog.push:
+            fn, dtype, n = _PUSH_SETTERS[ty]
+            if off + 4 * n > len(data):
+                raise ExecutorError(f"gles: draw of pipeline {pname!r}: push_constants has {len(data)} bytes, "
+                                    f"a {ty} member at offset {off} needs {off + 4 * n}")
+            vals = np.frombuffer(data, dtype, n, off)
+            if fn == "glUniformMatrix4fv":
+                self.gl.glUniformMatrix4fv(loc, 1, False, vals)
+            else:
+                getattr(self.gl, fn)(loc, 1, vals)
 
     def run_pass(self, pdesc, timer):
         gl, lib = self.gl, self.lib
@@ -684,6 +730,7 @@ class _GlesRun:
             self.set_pipeline_state(pipe, len(pdesc.get("color", [])))
             gl.glUseProgram(prog.handle)
             self.bind_resources(prog, draw, pname)
+            self.set_push_constants(prog, draw, pname)
             gl.glBindVertexArray(self.vao(pipe, draw.get("vertex_buffer"), draw.get("index_buffer")))
             mode = _lookup(self.t["topology"], pipe.get("topology", "triangle-list"), "topology")
             count = int(draw["count"])

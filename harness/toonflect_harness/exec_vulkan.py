@@ -167,6 +167,8 @@ BINDING_KINDS = {
     "texture": ("VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE", "textures", "sampled"),
     "storage_texture": ("VK_DESCRIPTOR_TYPE_STORAGE_IMAGE", "textures", "storage"),
     "sampler": ("VK_DESCRIPTOR_TYPE_SAMPLER", "samplers", None),
+    # a texture and its "sampler" in one descriptor (GLSL sampler2D & co.)
+    "combined_image_sampler": ("VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER", "textures", "sampled"),
 }
 
 # Device features a shader may need; each is enabled when the device has it.
@@ -292,9 +294,13 @@ class _Script:
             width, height = int(t["width"]), int(t["height"])
             if width <= 0 or height <= 0:
                 raise ExecutorError(f"{where}: width and height must be positive")
+            faces = 6 if t.get("cube") else 1
+            if t.get("cube") and (width != height or t.get("render_target") or t.get("storage")
+                                  or TEXTURE_FORMATS[t["format"]].kind == "depth"):
+                raise ExecutorError(f"{where}: a cube texture is square, sampled only and not depth")
             if t.get("data") is not None:
                 size = len(self.blob(t["data"], where))
-                expected = width * height * TEXTURE_FORMATS[t["format"]].texel_bytes
+                expected = faces * width * height * TEXTURE_FORMATS[t["format"]].texel_bytes
                 if size != expected:
                     raise ExecutorError(f"{where}: {t['data']!r} has {size} bytes, "
                                         f"{width}x{height} {t['format']} needs {expected}")
@@ -441,6 +447,8 @@ class _Script:
                 raise ExecutorError(f"{bwhere}: set and binding must be non-negative integers")
             _dtype, table, need = BINDING_KINDS[kind]
             res = self.lookup(table, b.get("resource"), bwhere)
+            if kind == "combined_image_sampler":
+                self.lookup("samplers", b.get("sampler"), f"{bwhere} sampler")
             if table == "buffers" and need not in self.buffer_usages(b["resource"]):
                 raise ExecutorError(f"{bwhere}: buffer {b['resource']!r} lacks usage {need!r}")
             if table == "textures":
@@ -489,6 +497,22 @@ class _Script:
                                 + ("has a vertex layout but the draw has no vertex buffer"
                                    if draw.get("vertex_buffer") is None else
                                    "has no vertex layout but the draw binds a vertex buffer"))
+        pc = desc.get("push_constants")
+        if pc is not None:
+            size = pc.get("size") if isinstance(pc, dict) else None
+            if not (isinstance(size, int) and 0 < size <= 128 and size % 4 == 0):
+                raise ExecutorError(f"pipeline {pname!r}: push_constants.size must be a multiple "
+                                    "of 4 in 4..128")
+            if not isinstance(draw.get("push_constants"), str):
+                raise ExecutorError(f"{where}: pipeline {pname!r} has push constants; the draw "
+                                    "gives no \"push_constants\" blob")
+            got = len(self.blob(draw["push_constants"], f"{where} push_constants"))
+            if got != size:
+                raise ExecutorError(f"{where}: push_constants blob has {got} bytes, the "
+                                    f"pipeline's size is {size}")
+        elif draw.get("push_constants") is not None:
+            raise ExecutorError(f"{where}: the draw gives push constants; pipeline {pname!r} "
+                                "declares none")
         count = draw.get("count")
         if not isinstance(count, int) or count < 0:
             raise ExecutorError(f"{where}: count must be a non-negative integer")
@@ -547,8 +571,10 @@ class _Script:
                                     f"layout provides {sorted(given) or 'none'}")
         for binding, kind in module.used_resources(stage, entry).items():
             if binding is None:
-                raise ExecutorError(f"{where}: uses push constants, which FrameScripts do not "
-                                    "support (use a uniform buffer)")
+                if not pipe.desc.get("push_constants"):
+                    raise ExecutorError(f"{where}: uses push constants; pipeline {pipe.name!r} "
+                                        "declares no \"push_constants\": {\"size\": N}")
+                continue
             if kind not in BINDING_KINDS:
                 raise ExecutorError(f"{where}: set {binding[0]} binding {binding[1]} is a "
                                     f"{kind}, which FrameScripts do not support")
@@ -667,7 +693,7 @@ class _Spirv:
         if op == 26:
             return "sampler"
         if op == 27:
-            return "combined image sampler"
+            return "combined_image_sampler"
         if op == 30:                                               # a block
             if storage == 12 or 3 in decorations.get(t[1], {}):      # StorageBuffer/BufferBlock
                 return "storage_buffer"
@@ -757,6 +783,10 @@ class _Texture:
     written: bool = False
 
     @property
+    def layers(self) -> int:          # a cube texture has its 6 faces as array layers
+        return 6 if self.desc.get("cube") else 1
+
+    @property
     def aspect(self) -> int:
         return (vk.VK_IMAGE_ASPECT_DEPTH_BIT if self.fmt.kind == "depth"
                 else vk.VK_IMAGE_ASPECT_COLOR_BIT)
@@ -781,6 +811,7 @@ class _Pipeline:
     set_layouts: list
     layout: object = None
     pipeline: object = None
+    push_stages: int = 0          # shader stages of the push constant range (none: 0)
 
     @property
     def bind_point(self) -> int:
@@ -1056,7 +1087,8 @@ class _VulkanRun:
             info = vk.VkImageCreateInfo(
                 imageType=vk.VK_IMAGE_TYPE_2D, format=fmt.vk,
                 extent=vk.VkExtent3D(width=tex.width, height=tex.height, depth=1),
-                mipLevels=1, arrayLayers=1, samples=vk.VK_SAMPLE_COUNT_1_BIT,
+                mipLevels=1, arrayLayers=tex.layers, samples=vk.VK_SAMPLE_COUNT_1_BIT,
+                flags=vk.VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT if tex.layers == 6 else 0,
                 tiling=vk.VK_IMAGE_TILING_OPTIMAL, usage=usage,
                 sharingMode=vk.VK_SHARING_MODE_EXCLUSIVE,
                 initialLayout=vk.VK_IMAGE_LAYOUT_UNDEFINED)
@@ -1066,7 +1098,8 @@ class _VulkanRun:
                                    vk.VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, f"texture {name!r}")
             vk.vkBindImageMemory(self.device, tex.image, memory, 0)
             view_info = vk.VkImageViewCreateInfo(
-                image=tex.image, viewType=vk.VK_IMAGE_VIEW_TYPE_2D, format=fmt.vk,
+                image=tex.image, format=fmt.vk,
+                viewType=vk.VK_IMAGE_VIEW_TYPE_CUBE if tex.layers == 6 else vk.VK_IMAGE_VIEW_TYPE_2D,
                 subresourceRange=self.full_range(tex))
             tex.view = self.own(self._destroyer(vk.vkDestroyImageView),
                                 vk.vkCreateImageView(self.device, view_info, None))
@@ -1075,7 +1108,7 @@ class _VulkanRun:
     @staticmethod
     def full_range(tex: _Texture):
         return vk.VkImageSubresourceRange(aspectMask=tex.aspect, baseMipLevel=0, levelCount=1,
-                                          baseArrayLayer=0, layerCount=1)
+                                          baseArrayLayer=0, layerCount=tex.layers)
 
     def create_sampler(self, name: str, desc: dict):
         filt = _enum(FILTERS, desc.get("filter", "nearest"), f"sampler {name!r}")
@@ -1111,7 +1144,7 @@ class _VulkanRun:
         region = vk.VkBufferImageCopy(
             bufferOffset=offset, bufferRowLength=0, bufferImageHeight=0,
             imageSubresource=vk.VkImageSubresourceLayers(aspectMask=tex.aspect, mipLevel=0,
-                                                         baseArrayLayer=0, layerCount=1),
+                                                         baseArrayLayer=0, layerCount=tex.layers),
             imageOffset=vk.VkOffset3D(x=0, y=0, z=0),
             imageExtent=vk.VkExtent3D(width=tex.width, height=tex.height, depth=1))
         vk.vkCmdCopyBufferToImage(cmd, staging, tex.image,
@@ -1248,7 +1281,7 @@ class _VulkanRun:
                 uses.append((self.buffers[b["resource"]], _Use(
                     0, stages, vk.VK_ACCESS_SHADER_READ_BIT | vk.VK_ACCESS_SHADER_WRITE_BIT,
                     True)))
-            elif kind == "texture":
+            elif kind in ("texture", "combined_image_sampler"):
                 uses.append((self.textures[b["resource"]], _Use(
                     vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, stages,
                     vk.VK_ACCESS_SHADER_READ_BIT, False)))
@@ -1331,10 +1364,17 @@ class _VulkanRun:
                 continue                       # never drawn with: its layout is unknown
             with self.step(f"creating pipeline {name!r}"):
                 pipe = self.pipelines[name] = _Pipeline(info, self.set_layouts(info))
+                pc = info.desc.get("push_constants")
+                pc_stages = (vk.VK_SHADER_STAGE_COMPUTE_BIT if info.compute else
+                             vk.VK_SHADER_STAGE_VERTEX_BIT | vk.VK_SHADER_STAGE_FRAGMENT_BIT)
+                pipe.push_stages = pc_stages
+                ranges = ([vk.VkPushConstantRange(stageFlags=pc_stages, offset=0,
+                                                  size=pc["size"])] if pc else None)
                 pipe.layout = self.own(self._destroyer(vk.vkDestroyPipelineLayout),
                                        vk.vkCreatePipelineLayout(
                                            self.device, vk.VkPipelineLayoutCreateInfo(
-                                               pSetLayouts=pipe.set_layouts or None), None))
+                                               pSetLayouts=pipe.set_layouts or None,
+                                               pPushConstantRanges=ranges), None))
                 if info.compute:
                     self.create_compute_pipeline(pipe)
                 else:
@@ -1580,6 +1620,10 @@ class _VulkanRun:
         for di, (d, pipe) in enumerate(draws):
             vk.vkCmdBindPipeline(cmd, vk.VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline)
             self.bind_descriptors(cmd, d, pipe, f"{where} draw {di}")
+            if d.get("push_constants") is not None:
+                data = self.s.blob(d["push_constants"], f"{where} draw {di} push_constants")
+                vk.vkCmdPushConstants(cmd, pipe.layout, pipe.push_stages, 0, len(data),
+                                      vk.ffi.from_buffer(data))
             if d.get("vertex_buffer") is not None:
                 vk.vkCmdBindVertexBuffers(cmd, 0, 1, [self.buffers[d["vertex_buffer"]].buffer],
                                           [0])
@@ -1620,6 +1664,11 @@ class _VulkanRun:
                 write["pBufferInfo"] = [info]
             elif kind == "sampler":
                 info = vk.VkDescriptorImageInfo(sampler=self.samplers[res])
+                write["pImageInfo"] = [info]
+            elif kind == "combined_image_sampler":
+                info = vk.VkDescriptorImageInfo(sampler=self.samplers[b["sampler"]],
+                                                imageView=self.textures[res].view,
+                                                imageLayout=vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
                 write["pImageInfo"] = [info]
             else:
                 layout = (vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL if kind == "texture"

@@ -130,7 +130,14 @@ class _WgpuRun:
         self.timestamps = "timestamp-query" in self.adapter.features
         if self.timestamps:
             features.append("timestamp-query")
-        self.device = self.adapter.request_device_sync(required_features=features,
+        limits = {}
+        push = max((int((p.get("push_constants") or {}).get("size", 0)) for p in self.fs["pipelines"].values()), default=0)
+        if push:               # var<immediate>: wgpu's native immediates (not core WebGPU)
+            if "immediates" not in self.adapter.features:
+                raise ExecutorError("wgpu: the script uses push constants; the adapter has no 'immediates' feature")
+            features.append("immediates")
+            limits["max-immediate-size"] = push
+        self.device = self.adapter.request_device_sync(required_features=features, required_limits=limits,
                                                        label="toonflect exec_wgpu")
         self.queue = self.device.queue
         self.period = 1.0
@@ -165,25 +172,27 @@ class _WgpuRun:
                                     f"(supported: {sorted(TEX_FORMATS)})")
             bpp = TEX_FORMATS[fmt][0]
             w, h = int(t["width"]), int(t["height"])
+            faces = 6 if t.get("cube") else 1         # a cube: 6 array layers, a cube view
             usage = U.TEXTURE_BINDING | U.RENDER_ATTACHMENT | U.COPY_SRC
             if fmt != "depth32float":
                 usage |= U.COPY_DST
             tex = self.call(f"creating texture {name!r}", self.device.create_texture, label=name,
-                            size=(w, h, 1), format=fmt, usage=usage, dimension="2d",
+                            size=(w, h, faces), format=fmt, usage=usage, dimension="2d",
                             mip_level_count=1, sample_count=1)
-            self.textures[name] = (tex, tex.create_view(), t)
+            view = tex.create_view(dimension="cube") if faces == 6 else tex.create_view()
+            self.textures[name] = (tex, view, t)
             if t.get("data"):
                 data = self.blob(t["data"])
-                if len(data) != w * h * bpp:
+                if len(data) != faces * w * h * bpp:
                     raise ExecutorError(f"wgpu: texture {name!r}: data is {len(data)} bytes, "
-                                        f"{fmt} {w}x{h} needs {w * h * bpp}")
+                                        f"{fmt} {w}x{h}{' x 6 faces' if faces == 6 else ''} needs {faces * w * h * bpp}")
                 if fmt == "depth32float":
                     self.upload_depth(name, tex, w, h, data)
                 else:
                     # FrameScript rows are top to bottom with row 0 = v 0, as WebGPU's: as is.
                     self.call(f"uploading texture {name!r}", self.queue.write_texture,
                               {"texture": tex, "mip_level": 0, "origin": (0, 0, 0)}, data,
-                              {"offset": 0, "bytes_per_row": w * bpp, "rows_per_image": h}, (w, h, 1))
+                              {"offset": 0, "bytes_per_row": w * bpp, "rows_per_image": h}, (w, h, faces))
 
     def upload_depth(self, name, tex, w, h, data):
         """WebGPU cannot copy into depth32float: draw the values with frag_depth instead."""
@@ -266,7 +275,8 @@ class _WgpuRun:
             elif kind == "texture":
                 if res not in self.textures:
                     raise ExecutorError(f"wgpu: {where}: unknown texture {res!r}")
-                detail = TEX_FORMATS[self.textures[res][2]["format"]][1]
+                tdesc = self.textures[res][2]
+                detail = (TEX_FORMATS[tdesc["format"]][1], "cube" if tdesc.get("cube") else "2d")
             elif kind == "sampler":
                 if res not in self.samplers:
                     raise ExecutorError(f"wgpu: {where}: unknown sampler {res!r}")
@@ -295,7 +305,7 @@ class _WgpuRun:
                 if kind == "uniform_buffer":
                     e["buffer"] = {"type": "uniform", "has_dynamic_offset": False, "min_binding_size": 0}
                 elif kind == "texture":
-                    e["texture"] = {"sample_type": detail, "view_dimension": "2d", "multisampled": False}
+                    e["texture"] = {"sample_type": detail[0], "view_dimension": detail[1], "multisampled": False}
                 else:
                     e["sampler"] = {"type": detail}
                 entries.append(e)
@@ -322,7 +332,8 @@ class _WgpuRun:
         fsm, fs_entry, _ = self.shader(p["fragment"])
         layouts = self.bind_group_layouts(sig)
         playout = self.call(f"creating pipeline layout of {pname!r}", self.device.create_pipeline_layout,
-                            bind_group_layouts=layouts)
+                            bind_group_layouts=layouts,
+                            immediate_size=int((p.get("push_constants") or {}).get("size", 0)))
         buffers = []
         vl = p.get("vertex_layout")
         if vl:
@@ -450,6 +461,9 @@ class _WgpuRun:
             rp.set_pipeline(pipe)
             for g, bg in enumerate(self.bind_groups(draw, layouts)):
                 rp.set_bind_group(g, bg)
+            if draw.get("push_constants"):
+                data = framescript.blob(self.dir, draw["push_constants"], "wgpu")
+                rp.set_immediates(0, data, 0, len(data))
             vb, ib = draw.get("vertex_buffer"), draw.get("index_buffer")
             for bname in (vb, ib):
                 if bname is not None and bname not in self.buffers:

@@ -10,7 +10,9 @@
 | gles-glsl310es   | glsl310es  | exec_gles, as above                                               |
 
 `prepare(runtime, script_dir, out_dir)` writes the FrameScript that runtime executes: the
-same resources and passes, with each shader module reduced to that runtime's entry. For the
+same resources and passes, with each shader module reduced to that runtime's entry, and
+each `combined_image_sampler` binding split into the texture and sampler bindings the
+non-SPIR-V targets have (`split_combined`). For the
 two round trips (vulkan-wgsl, vulkan-hlsl) the SPIR-V is made here, through the native
 compiler, with the rewrites docs/targets/hlsl.md lists applied on the way in only.
 """
@@ -69,6 +71,12 @@ def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=Non
                 res["data"] = str((script_dir / res["data"]).resolve())
     for fr in s["frames"]:
         fr["buffers"] = {k: str((script_dir / v).resolve()) for k, v in fr["buffers"].items()}
+        for p in fr.get("passes", []):
+            for d in p.get("draws", []):
+                if d.get("push_constants"):
+                    d["push_constants"] = str((script_dir / d["push_constants"]).resolve())
+                if rt.target != "spirv":
+                    d["bindings"] = split_combined(d.get("bindings", []))
     todo = []
     for key, mod in s["shader_modules"].items():
         entry = mod.get(rt.target)
@@ -83,6 +91,20 @@ def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=Non
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "frame.json").write_text(json.dumps(s, indent=1) + "\n")
     return out_dir
+
+
+def split_combined(bindings: list) -> list:
+    """A `combined_image_sampler` binding as every target but SPIR-V binds it: the texture
+    at its set/binding and the sampler at `sampler_binding` (toonflect compile's split;
+    GLSL ES executors combine the two again through the module's samplers table)."""
+    out = []
+    for b in bindings:
+        if b.get("kind") != "combined_image_sampler":
+            out.append(b)
+            continue
+        out.append({"set": b["set"], "binding": b["binding"], "kind": "texture", "resource": b["resource"]})
+        out.append({"set": b["set"], "binding": b["sampler_binding"], "kind": "sampler", "resource": b["sampler"]})
+    return out
 
 
 def _roundtrip(rt: Runtime, todo, s, out_dir: Path, pool, cache) -> None:

@@ -835,6 +835,15 @@ pub fn wgsl_to_spirv(source: &str, stage: Option<Stage>) -> Result<(Vec<u32>, St
         .validate(&module)
         .map_err(|e| e.emit_to_string(source))?;
     let ep_index = find_entry(&module, stage)?;
+    // naga's SPIR-V writer has no overrides: a WGSL runtime's module gets their defaults
+    let (module, info) = if module.overrides.is_empty() {
+        (module, info)
+    } else {
+        let ep = &module.entry_points[ep_index];
+        let (m, i) = naga::back::pipeline_constants::process_overrides(&module, &info, Some((ep.stage, &ep.name)), &Default::default())
+            .map_err(|e| format!("naga could not apply the overrides' defaults: {}", error_chain(&e)))?;
+        (m.into_owned(), i.into_owned())
+    };
     let ep = &module.entry_points[ep_index];
     let options = spv_out::Options {
         lang_version: (1, 3),

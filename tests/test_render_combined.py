@@ -1,0 +1,88 @@
+"""The render proof of what `toonflect compile` changes in a program (issue 8), on all 7
+runtimes: combined image samplers, 2D and cube (split into texture + sampler for every
+target but SPIR-V; the cube a FrameScript "cube" texture), a specialization constant at its default (WGSL override, folded for HLSL and
+GLSL ES) and a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
+Dawn, a plain uniform on GLES), each bit-exact with the pixels computed in the fixture
+(tests/fixtures/combined/scene.py), so equal to the reference too."""
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+FIX = Path(__file__).resolve().parent / "fixtures" / "combined"
+_spec = importlib.util.spec_from_file_location("combined_scene", FIX / "scene.py")
+scene = sys.modules.setdefault("combined_scene", importlib.util.module_from_spec(_spec))
+if not hasattr(scene, "build"):
+    _spec.loader.exec_module(scene)
+
+from toonflect_harness import runtimes  # noqa: E402  (scene.py puts harness/ on sys.path)
+from toonflect_harness.result import ExecutorError  # noqa: E402
+
+SCRIPTS = ("combined", "cube", "push")
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    root = tmp_path_factory.mktemp("combined")
+    return {name: scene.build(root / name, name) for name in SCRIPTS}
+
+
+def _run(built, name, rt_name, tmp_path):
+    rt = runtimes.RUNTIMES[rt_name]
+    ok, why = rt.available()
+    if not ok:
+        pytest.skip(f"{rt_name}: {why}")
+    b = built[name]
+    out = runtimes.prepare(rt, b["script"], b["dir"], tmp_path / rt_name)
+    return rt.module().execute(out, validation=True, **rt.kwargs), json.loads((out / "frame.json").read_text())
+
+
+@pytest.mark.parametrize("rt_name", list(runtimes.RUNTIMES))
+@pytest.mark.parametrize("name", SCRIPTS)
+def test_bit_exact_with_the_computed_pixels(built, name, rt_name, tmp_path):
+    res, prepared = _run(built, name, rt_name, tmp_path)
+    assert res.validation_messages == []
+    want = scene.expected(name)
+    got = res.images[0]
+    assert got.shape == want.shape and int(np.abs(got.astype(int) - want.astype(int)).max()) == 0, (got[0, :2], want[0, :2])
+    kinds = [b["kind"] for b in prepared["frames"][0]["passes"][0]["draws"][0]["bindings"]]
+    if name in ("combined", "cube"):   # SPIR-V binds the combined sampler, every other target the split
+        assert kinds == (["combined_image_sampler"] if rt_name == "vulkan-spirv" else ["texture", "sampler"])
+
+
+def test_the_manifest_says_what_each_target_made_of_them(built):
+    m = built["combined"]["manifest"]["shaders"]
+    spec = m["combined.frag"]["spec_constants"][0]
+    assert (spec["id"], spec["name"], spec["default"]) == (0, "CHANNEL", 2)
+    assert spec["targets"]["wgsl"] == {"override": True, "id": 0}
+    assert all(spec["targets"][t] == {"folded": 2} for t in ("hlsl", "glsl300es", "glsl310es"))
+    cs = m["combined.frag"]["combined_samplers"][0]
+    assert (cs["binding"], cs["sampler_binding"]) == (0, 100)
+    cube = m["cube.frag"]["combined_samplers"][0]
+    assert (cube["name"], cube["binding"], cube["sampler_binding"]) == ("env", 1, 101)
+    assert "texture_cube<f32>" in (built["cube"]["dir"].parent / "compiled" / "pack" / "wgsl" / "cube.frag.wgsl").read_text()
+    pc = m["push.frag"]["push_constants"]
+    assert [(x["name"], x["offset"]) for x in pc["members"]] == [("tint", 0), ("scale", 16)]
+    assert m["push.frag"]["targets"]["glsl300es"]["push_constant"] == "_immediates_binding_fs"
+
+
+def test_push_constants_missing_from_the_draw_is_a_located_error(built, tmp_path):
+    rt = runtimes.RUNTIMES["vulkan-spirv"]
+    ok, why = rt.available()
+    if not ok:
+        pytest.skip(why)
+    b = built["push"]
+    script = json.loads(json.dumps(b["script"]))
+    del script["frames"][0]["passes"][0]["draws"][0]["push_constants"]
+    out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad")
+    with pytest.raises(ExecutorError, match=r"pipeline 'push' has push constants; the draw gives no \"push_constants\" blob"):
+        rt.module().execute(out)
+    del script["pipelines"]["push"]["push_constants"]
+    out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad2")
+    with pytest.raises(ExecutorError, match=r"uses push constants; pipeline 'push' declares no"):
+        rt.module().execute(out)
