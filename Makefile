@@ -1,5 +1,5 @@
 # toonflect: the two commands a new user runs are `make verify` and `make test`.
-.PHONY: setup verify test pack check bench clean
+.PHONY: setup verify test pack check bench clean fresh-check
 PY := .venv/bin/python
 TOONFLECT := .venv/bin/toonflect
 
@@ -26,6 +26,11 @@ bench: setup
 	$(PY) bench/bench_type_v.py
 	$(PY) bench/bench_skip.py
 	$(PY) bench/bench_outline.py
+
+# A new Debian 12 root (debootstrap), this repository's HEAD cloned into it, then `make setup`,
+# `make verify` and `make test` there, each timed (docs/figures/fresh-check.md). Root; minutes.
+fresh-check:
+	@bash scripts/fresh_check.sh
 
 clean:
 	rm -rf build
