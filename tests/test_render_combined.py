@@ -86,3 +86,35 @@ def test_push_constants_missing_from_the_draw_is_a_located_error(built, tmp_path
     out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad2")
     with pytest.raises(ExecutorError, match=r"uses push constants; pipeline 'push' declares no"):
         rt.module().execute(out)
+
+
+@pytest.fixture(scope="module")
+def index_script(tmp_path_factory):
+    return scene.build(tmp_path_factory.mktemp("index"), "index")
+
+
+@pytest.mark.parametrize("rt_name", list(runtimes.RUNTIMES))
+def test_first_vertex_and_first_instance_per_target(index_script, rt_name, tmp_path):
+    """gl_VertexIndex counts from the draw's first vertex on every runtime, gl_InstanceIndex
+    from its first instance on every runtime that has base-instance draws (GLES has none: a
+    located error). vulkan-hlsl included: glslang maps SV_VertexID / SV_InstanceID to Vulkan's
+    VertexIndex / InstanceIndex, which include the bases (D3D's do not: docs/targets/hlsl)."""
+    rt = runtimes.RUNTIMES[rt_name]
+    ok, why = rt.available()
+    if not ok:
+        pytest.skip(f"{rt_name}: {why}")
+    gles = rt_name.startswith("gles")
+    script = json.loads(json.dumps(index_script["script"]))
+    if gles:
+        script["frames"] = script["frames"][:1]
+    out = runtimes.prepare(rt, script, index_script["dir"], tmp_path / "ok")
+    res = rt.module().execute(out, validation=True, **rt.kwargs)
+    assert res.validation_messages == []
+    for fi, img in enumerate(res.images):
+        assert (img == scene.expected("index", fi)).all(), (fi, img[0, 0])
+    assert len(res.images) == (1 if gles else 2)
+    if gles:
+        script = json.loads(json.dumps(index_script["script"]))
+        out = runtimes.prepare(rt, script, index_script["dir"], tmp_path / "bad")
+        with pytest.raises(ExecutorError, match="first_instance 3: OpenGL ES has no base-instance draws"):
+            rt.module().execute(out, **rt.kwargs)

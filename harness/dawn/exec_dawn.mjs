@@ -609,7 +609,7 @@ async function main() {
         rp.setIndexBuffer(gpuBuffers[d.index_buffer], 'uint32');
         rp.drawIndexed(d.count);
       } else {
-        rp.draw(d.count);
+        rp.draw(d.count, d.instance_count ?? 1, d.first_vertex ?? 0, d.first_instance ?? 0);
       }
     });
     rp.end();

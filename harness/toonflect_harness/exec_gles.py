@@ -737,7 +737,11 @@ class _GlesRun:
             if draw.get("index_buffer") is not None:
                 gl.glDrawElements(mode, count, gl.GL_UNSIGNED_INT, ctypes.c_void_p(0))
             else:
-                gl.glDrawArrays(mode, 0, count)
+                if draw.get("first_instance"):
+                    raise ExecutorError(f"gles: pass {name!r} draw {k}: first_instance {draw['first_instance']}: "
+                                        "OpenGL ES has no base-instance draws (gl_InstanceID starts at 0)")
+                gl.glDrawArraysInstanced(mode, int(draw.get("first_vertex", 0)), count,
+                                         int(draw.get("instance_count", 1)))
             gl.glBindVertexArray(0)
             self.check(f"pass {name!r} draw {k} (pipeline {pname!r})")
         if q is not None:

@@ -513,6 +513,14 @@ class _Script:
         elif draw.get("push_constants") is not None:
             raise ExecutorError(f"{where}: the draw gives push constants; pipeline {pname!r} "
                                 "declares none")
+        for key, low in (("first_vertex", 0), ("first_instance", 0), ("instance_count", 1)):
+            v = draw.get(key, low)
+            if not isinstance(v, int) or v < low:
+                raise ExecutorError(f"{where}: {key} must be an integer >= {low}")
+        if draw.get("index_buffer") is not None and (draw.get("first_vertex") or draw.get("first_instance")
+                                                     or draw.get("instance_count", 1) != 1):
+            raise ExecutorError(f"{where}: first_vertex, first_instance and instance_count are for "
+                                "draws without an index buffer")
         count = draw.get("count")
         if not isinstance(count, int) or count < 0:
             raise ExecutorError(f"{where}: count must be a non-negative integer")
@@ -1632,7 +1640,8 @@ class _VulkanRun:
                                         vk.VK_INDEX_TYPE_UINT32)
                 vk.vkCmdDrawIndexed(cmd, d["count"], 1, 0, 0, 0)
             else:
-                vk.vkCmdDraw(cmd, d["count"], 1, 0, 0)
+                vk.vkCmdDraw(cmd, d["count"], d.get("instance_count", 1), d.get("first_vertex", 0),
+                             d.get("first_instance", 0))
         vk.vkCmdEndRenderPass(cmd)
 
     def record_compute_pass(self, cmd, p: dict, pi: int, where: str):

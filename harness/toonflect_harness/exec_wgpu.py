@@ -475,7 +475,8 @@ class _WgpuRun:
                 rp.set_index_buffer(self.buffers[ib][0], "uint32")
                 rp.draw_indexed(count)
             else:
-                rp.draw(count)
+                rp.draw(count, int(draw.get("instance_count", 1)), int(draw.get("first_vertex", 0)),
+                        int(draw.get("first_instance", 0)))
         self.call(f"ending pass {name!r}", rp.end)
         self.call(f"submitting pass {name!r}", self.queue.submit, [enc.finish()])
         self.call(f"waiting for pass {name!r}", self.wait_idle)
