@@ -7,7 +7,7 @@
 #     git and make: what a user needs to get the repository and type `make`), with this
 #     machine's apt sources (/etc/apt/sources.list and sources.list.d/*.list|*.sources, and the
 #     keyrings they name), so bookworm-security's cargo-web 1.96 and chromium are found;
-#   - mounts /proc, /sys and /dev (with a private /dev/shm) into it, copies
+#   - mounts /proc, /sys and /dev (with /dev/pts, and a private /dev/shm) into it, copies
 #     /etc/resolv.conf, and clones this repository's HEAD into /root/toonflect (committed work
 #     only: a file that is not committed is not there);
 #   - runs in it, as root with a clean environment: `make setup` (the first, fresh set-up),
@@ -22,6 +22,9 @@
 # Needs root, network to the Debian mirror and the package registries, ~6 GiB in
 # ${TOONFLECT_FRESH_DIR:-/var/tmp}, and minutes (see the figure). Not part of .ci/run.
 set -uo pipefail
+# the whole script is one function, parsed before it runs: editing this file meanwhile cannot
+# change a run in progress
+main() {
 cd "$(dirname "$0")/.."
 REPO=$PWD
 say() { printf '[fresh-check] %s\n' "$*"; }
@@ -66,6 +69,12 @@ mnt() {  # mnt TARGET MOUNT-ARGS...: mount and remember it for cleanup
   local t=$1; shift
   mkdir -p "$t" && mount "$@" "$t" && MOUNTS+=("$t")
 }
+rbind() {  # rbind SRC TARGET: a recursive bind, made a slave first, so that unmounting it later
+  # never propagates to the host's own mounts (without --make-rslave it could)
+  mkdir -p "$2" && mount --rbind "$1" "$2" || return 1
+  mount --make-rslave "$2" || { echo "fresh-check: mount --make-rslave $2 failed; not unmounting it" >&2; return 1; }
+  MOUNTS+=("$2")
+}
 
 # STEPS: name, seconds, result, one line each; written into the figure at the end
 STEPS=()
@@ -104,8 +113,7 @@ prepare_root() {
   cp -a /etc/apt/trusted.gpg.d/. "$ROOT/etc/apt/trusted.gpg.d/" 2>/dev/null || true
   cp /etc/resolv.conf "$ROOT/etc/resolv.conf"
   mnt "$ROOT/proc" -t proc proc &&
-  mnt "$ROOT/sys" --rbind /sys && mount --make-rslave "$ROOT/sys" &&
-  mnt "$ROOT/dev" --bind /dev &&
+  rbind /sys "$ROOT/sys" && rbind /dev "$ROOT/dev" &&
   mnt "$ROOT/dev/shm" -t tmpfs -o mode=1777 shm &&
   git clone -q --no-local "$REPO" "$ROOT/root/toonflect"
 }
@@ -155,3 +163,5 @@ lines += [f"| total | | {total} | |", ""]
 print("[fresh-check] wrote docs/figures/fresh-check.md")
 EOF
 exit $failed
+}
+main "$@"
