@@ -26,6 +26,8 @@ bench: setup
 	$(PY) bench/bench_type_v.py
 	$(PY) bench/bench_skip.py
 	$(PY) bench/bench_outline.py
+	$(PY) bench/bench_math.py
+	$(PY) bench/bench_scale.py
 
 # A new Debian 12 root (debootstrap), this repository's HEAD cloned into it, then `make setup`,
 # `make verify` and `make test` there, each timed (docs/figures/fresh-check.md). Root; minutes.
