@@ -103,8 +103,9 @@ def _compile(src: Path, out: Path, cache: Path, k: str, *extra, env=None):
 
 
 def test_kill_at_every_write_step_leaves_old_pack_or_incomplete_and_a_rerun_heals(tmp_path):
-    """60 kills (os._exit at step N of the write, N over every step of a write that replaces
-    25 or 30 files and removes 5), three in a row over what the last left, then a rerun:
+    """66 kills (os._exit at step N of the write: every N from 0 to 59 and 6 drawn at random,
+    of a write that replaces 25 or 30 files and removes 5), three in a row over what the last
+    left, then a rerun:
     after each kill the folder is a complete pack or marked incomplete, and the rerun gives
     exactly the clean pack."""
     cache = tmp_path / "cache"
@@ -436,3 +437,41 @@ def test_two_builds_into_one_out_never_mix(shader_tree, tmp_path):
     doc = json.loads((out / "manifest.json").read_text())
     feats = {v["features"].get("outline") for t in doc["techniques"].values() for v in t["variants"].values()}
     assert len(feats - {None}) == 1, feats          # one build's pack, whole
+
+
+# ----------------------------------------------------------------------------- fuzz slice
+def _fuzz():
+    import importlib
+    sys.path.insert(0, str(ROOT / "bench"))
+    return importlib.import_module("fuzz_compile")
+
+
+def test_fuzz_compile_seeded_slice_has_no_internal_error_hang_or_crash():
+    """50 mutants of bench/fuzz_compile.py (seed 3) through the real `compile`: every one is
+    ok or a located error."""
+    res = _fuzz().run(50, seed=3, jobs=1, timeout=60, batch=25)
+    c = res["counts"]
+    assert sum(c.values()) == 50
+    assert not any(c[o] for o in ("unlocated", "internal", "hang", "crash")), res["bad"]
+    assert c["error1"] > 0
+
+
+def test_fuzz_mutants_are_deterministic():
+    f = _fuzz()
+    assert [f.mutant(5, i) for i in range(20)] == [f.mutant(5, i) for i in range(20)]
+    assert len({f.mutant(5, i)[2] for i in range(20)}) > 15
+
+
+@pytest.mark.parametrize("line", [
+    "#if 1 << 99999999999", "#if " + "(" * 3000 + "1" + ")" * 3000, "#if " + " + ".join(["1"] * 5000),
+    "#define A A+A+A+A\n#if A", "#if 0x7FFFFFFFFFFFFFFF + 1 > 0", "#if 9999999999999999999999 * 99999999999999999999999",
+])
+def test_preprocessor_conditions_the_fuzz_found_are_bounded(tmp_path, line):
+    """#if expressions the include resolver cannot or need not evaluate in full (huge shifts,
+    deep nesting, macros that grow) are decided quickly: glslang gives the verdict."""
+    (tmp_path / "s.frag").write_text("#version 450\n" + line + "\n#endif\n" + FRAG_BODY.replace("Q", "1.0"))
+    p = toonflect("compile", tmp_path / "s.frag", "--out", tmp_path / "o", "--targets", "spirv",
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, timeout=60)
+    assert p.returncode in (0, 1) and "internal error" not in p.stderr, p.stderr
+    for l in p.stderr.splitlines():
+        assert l.startswith(("toonflect: error: 1 stage", str(tmp_path), "s.frag")) or "s.frag" in l.split(":")[0], l

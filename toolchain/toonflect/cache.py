@@ -141,11 +141,18 @@ class Cache:
 
 
 def _put(path: Path, data: bytes) -> None:
+    _replace_via_temp(path, data, ".tmp-", ".json")
+
+
+def _replace_via_temp(path: Path, data: bytes, prefix: str, suffix: str, mode: int | None = None) -> None:
+    """`data` into a temporary file beside `path`, renamed over it (the folder is made)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=prefix, suffix=suffix)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
+        if mode is not None:
+            os.chmod(tmp, mode)
         os.replace(tmp, path)
     except BaseException:
         try:
@@ -164,17 +171,5 @@ def write_atomic(path: Path, data: bytes) -> bool:
             return False
     except FileNotFoundError:
         pass
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+    _replace_via_temp(path, data, f".{path.name}.", ".tmp", 0o644)
     return True

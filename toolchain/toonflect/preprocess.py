@@ -78,7 +78,7 @@ def check_define(name: str, value: str, where: str) -> None:
 
 
 _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*(?://.*)?$")
-_IDENT = re.compile(r"[A-Za-z_]\w*")
+_IDENT = re.compile(r"\b[A-Za-z_]\w*")        # not the x of 0x10 or the u of 1u
 _DEFINED = re.compile(r"\bdefined\s*(?:\(\s*([A-Za-z_]\w*)\s*\)|([A-Za-z_]\w*))")
 
 
@@ -86,26 +86,38 @@ class _Unknown(Exception):
     pass
 
 
+_MAX_EXPR = 4096          # characters of an #if expression this module evaluates
+
+
 def _eval_int(expr: str) -> int:
-    """A C preprocessor constant expression of integers (identifiers already replaced)."""
+    """A C preprocessor constant expression of integers (identifiers already replaced), in
+    64-bit arithmetic as glslang's preprocessor does it (results wrap; a shift by 64 or more,
+    a very long or very deep expression is _Unknown: counted as active, glslang decides)."""
     import ast
+    if len(expr) > _MAX_EXPR:
+        raise _Unknown(expr)
     e = re.sub(r"\b(0[xX][0-9a-fA-F]+|\d+)[uUlL]*\b", r"\1", expr)
     e = e.replace("&&", " and ").replace("||", " or ")
     e = re.sub(r"!(?!=)", " not ", e)
     try:
         tree = ast.parse(e.strip(), mode="eval")
-    except SyntaxError:
+    except (SyntaxError, ValueError, RecursionError, MemoryError):     # ValueError: a NUL byte
         raise _Unknown(expr) from None
+    def shift(a, b, left):
+        if not 0 <= b < 64:
+            raise _Unknown(expr)
+        return a << b if left else a >> b
     ops = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
            ast.FloorDiv: lambda a, b: int(a / b), ast.Div: lambda a, b: int(a / b), ast.Mod: lambda a, b: a % b,
-           ast.LShift: lambda a, b: a << b, ast.RShift: lambda a, b: a >> b, ast.BitAnd: lambda a, b: a & b,
+           ast.LShift: lambda a, b: shift(a, b, True), ast.RShift: lambda a, b: shift(a, b, False),
+           ast.BitAnd: lambda a, b: a & b,
            ast.BitOr: lambda a, b: a | b, ast.BitXor: lambda a, b: a ^ b}
     cmps = {ast.Eq: lambda a, b: a == b, ast.NotEq: lambda a, b: a != b, ast.Lt: lambda a, b: a < b,
             ast.LtE: lambda a, b: a <= b, ast.Gt: lambda a, b: a > b, ast.GtE: lambda a, b: a >= b}
 
     def ev(n):
         if isinstance(n, ast.Constant) and isinstance(n.value, int):
-            return n.value
+            return _wrap(n.value)
         if isinstance(n, ast.BoolOp):
             vals = [ev(v) for v in n.values]
             return int(all(vals)) if isinstance(n.op, ast.And) else int(any(vals))
@@ -113,7 +125,7 @@ def _eval_int(expr: str) -> int:
             v = ev(n.operand)
             return {ast.Not: lambda: int(not v), ast.USub: lambda: -v, ast.UAdd: lambda: v, ast.Invert: lambda: ~v}[type(n.op)]()
         if isinstance(n, ast.BinOp) and type(n.op) in ops:
-            return ops[type(n.op)](ev(n.left), ev(n.right))
+            return _wrap(ops[type(n.op)](ev(n.left), ev(n.right)))
         if isinstance(n, ast.Compare):
             left, res = ev(n.left), True
             for op_, c in zip(n.ops, n.comparators):
@@ -126,8 +138,14 @@ def _eval_int(expr: str) -> int:
         raise _Unknown(expr)
     try:
         return ev(tree.body)
-    except (ZeroDivisionError, KeyError, TypeError):
+    except (ZeroDivisionError, KeyError, TypeError, ValueError, RecursionError, OverflowError):
         raise _Unknown(expr) from None
+
+
+def _wrap(v: int) -> int:
+    """v as a signed 64-bit integer."""
+    v &= (1 << 64) - 1
+    return v - (1 << 64) if v >> 63 else v
 
 
 class _Conditions:
@@ -158,6 +176,8 @@ class _Conditions:
                 new = _IDENT.sub(sub, e)
                 if new == e:
                     break
+                if len(new) > _MAX_EXPR:     # a macro that grows as it expands (#define A A+A)
+                    raise _Unknown(expr)
                 e = new
             return _eval_int(e)
         except _Unknown:
@@ -273,6 +293,10 @@ def flatten(path: Path, include_dirs: list[Path], defines: dict[str, str], root:
 def _resolve(target: str, file: Path, include_dirs: list[Path], roots: list[Path],
              name: str, lineno: int, line: str) -> Path:
     col = line.index(target) + 1 if target in line else None
+    if "\0" in target or not target.strip():
+        raise CompileError(diagnostics=[Diagnostic(
+            name, lineno, col, f"include name {target!r} is not a file name"
+                               + (" (it contains a NUL character)" if "\0" in target else ""))])
     candidates = [file.parent / target] + [Path(d) / target for d in include_dirs]
     for cand in candidates:
         try:
