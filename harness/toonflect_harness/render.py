@@ -293,10 +293,33 @@ def _scene_checks(run: SceneRun, runtime_names: list[str], th: dict, report_dir:
     return checks
 
 
+def _check_id(c: Check) -> str:
+    """The HTML id of a check's full row: c-<scene>-<runtime>-<frame>-<against> (frame -1: "all")."""
+    return f"c-{c.scene}-{c.runtime}-{f'{c.frame:03d}' if c.frame >= 0 else 'all'}-{c.against}"
+
+
+def _thumb(report_dir: Path, src: str, href: str, caption: str, failed: bool) -> str:
+    """One linked thumbnail, outlined when it belongs to a failure; "" when its image was not
+    written (a frame that did not render has nothing to show)."""
+    if not (report_dir / src).is_file():
+        return ""
+    e = html.escape
+    return (f"<a class='thumb {'fail' if failed else 'pass'}' href='#{e(href)}' title='{e(caption)}'>"
+            f"<img src='{e(src)}' alt='{e(caption)}'></a>")
+
+
 def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], runtime_names: list[str]) -> Path:
-    """build/report/index.html: a scenes-by-runtimes table, then every comparison over its
-    threshold with expected, actual and difference side by side, then (folded) the passing
-    ones and each scene's plan."""
+    """build/report/index.html, in this order:
+    1. the count of comparisons and of those over threshold;
+    2. "Over threshold": every failing check as linked thumbnails (expected, actual,
+       difference), or its message when it has no image (a runtime that did not render);
+    3. the thumbnail grid: scenes (those with a failure first) x runtimes, each cell the
+       frames side by side (the runtime's rendered image), a frame with a failing check and a
+       cell with any failure outlined, the worst max diff and FLIP under it; every thumbnail
+       links to its full row below (the failing one where there is one);
+    4. the full rows: failing checks unfolded, then per scene its frame plan and its passing
+       checks, folded. A link to a folded row unfolds it (a line of script, no other).
+    Every <img> points at a file written into report_dir/img/."""
     e = html.escape
 
     def check_html(c: Check, open_: bool) -> str:
@@ -304,26 +327,56 @@ def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], ru
         status = ("<b class=fail>" + e("; ".join(c.failures)) + "</b>") if c.failures else "<span class=pass>within thresholds</span>"
         figs = e(", ".join(f"{k} {v:.4g}" for k, v in c.metrics.items())) if c.metrics else ""
         imgs = "".join(f"<figure><img src='{e(p)}'><figcaption>{e(role)}</figcaption></figure>" for role, p in c.images.items())
-        return (f"<details class=check{' open' if open_ else ''}><summary>{head}: {status} <code>{figs}</code></summary>"
-                f"{imgs}</details>")
+        return (f"<details class=check id='{e(_check_id(c))}'{' open' if open_ else ''}><summary>{head}: {status} "
+                f"<code>{figs}</code></summary>{imgs}</details>")
 
     bad = [c for c in checks if c.failures]
     rows = [f"<h1>toonflect verify</h1><p>{len(checks)} comparisons, "
-            f"<b class={'fail' if bad else 'pass'}>{len(bad)} over threshold</b>. Thresholds: tests/golden/thresholds.toml.</p>"]
-    rows.append("<table class=summary><tr><th>scene</th>" + "".join(f"<th>{e(r)}</th>" for r in runtime_names) + "</tr>")
-    for run in runs:
+            f"<b class={'fail' if bad else 'pass'}>{len(bad)} over threshold</b>. Thresholds: tests/golden/thresholds.toml. "
+            "Click a picture for its full row.</p>"]
+    if bad:
+        cards = []
+        for c in bad:
+            label = f"{c.scene} / {c.runtime}" + (f" / {c.frame:03d}" if c.frame >= 0 else "") + f" vs {c.against}"
+            thumbs = "".join(f"<figure>{t}<figcaption>{e(role)}</figcaption></figure>" for role, src in c.images.items()
+                             if (t := _thumb(report_dir, src, _check_id(c), f"{label}: {role}", True)))
+            cards.append(f"<div class='card fail'><a href='#{e(_check_id(c))}'>{e(label)}</a><br>"
+                         + (thumbs or f"<small>{e('; '.join(c.failures))}</small>") + "</div>")
+        rows.append("<h2 class=fail id=over-threshold>Over threshold</h2><div class=cards>" + "".join(cards) + "</div>")
+
+    by_cell: dict[tuple[str, str], list[Check]] = {}
+    for c in checks:
+        by_cell.setdefault((c.scene, c.runtime), []).append(c)
+    failing_scenes = {c.scene for c in bad}
+    ordered = [r for r in runs if r.scene in failing_scenes] + [r for r in runs if r.scene not in failing_scenes]
+    grid = ["<h2 id=grid>Every scene on every runtime</h2><table class=grid><tr><th>scene</th>"
+            + "".join(f"<th>{e(r)}</th>" for r in runtime_names) + "</tr>"]
+    for run in ordered:
         cells = []
         for rt in runtime_names:
-            cs = [c for c in checks if c.scene == run.scene and c.runtime == rt]
+            cs = by_cell.get((run.scene, rt), [])
             fails = [c for c in cs if c.failures]
+            thumbs = []
+            for i in range(max(run.frames, len(run.images.get(rt) or []))):
+                fcs = [c for c in cs if c.frame == i]
+                target = next((c for c in fcs if c.failures), None) or next((c for c in fcs if c.against == "golden"), None) \
+                    or (fcs[0] if fcs else None)
+                src = f"img/{run.scene}/{rt}/{i:03d}.actual.png"
+                if target is not None:
+                    thumbs.append(_thumb(report_dir, src, _check_id(target), f"{run.scene} / {rt} / frame {i:03d}",
+                                         any(c.failures for c in fcs)))
             worst = max((c.metrics["max_abs"] for c in cs if c.metrics), default=0)
             flip = max((c.metrics["flip_mean"] for c in cs if c.metrics), default=0.0)
-            cells.append(f"<td class={'fail' if fails else 'pass'}>{'FAIL' if fails else 'ok'}"
-                         f"<br><small>max diff {worst}, FLIP {flip:.4f}</small></td>")
-        rows.append(f"<tr><td><a href='#{e(run.scene)}'>{e(run.scene)}</a></td>{''.join(cells)}</tr>")
-    rows.append("</table>")
+            # failures without a thumbnail of their own (a runtime that did not render, a missing frame)
+            whole = [c for c in fails if c.frame < 0 or not (report_dir / f"img/{run.scene}/{rt}/{c.frame:03d}.actual.png").is_file()]
+            note = "".join(f"<br><a class=fail href='#{e(_check_id(c))}'>{e(c.against)}: {e(c.failures[0][:80])}</a>" for c in whole)
+            cells.append(f"<td class={'fail' if fails else 'pass'}><div class=thumbs>{''.join(thumbs)}</div>"
+                         f"<small>{'FAIL' if fails else 'ok'}, max diff {worst}, FLIP {flip:.4f}</small>{note}</td>")
+        grid.append(f"<tr><th><a href='#{e(run.scene)}'>{e(run.scene)}</a></th>{''.join(cells)}</tr>")
+    grid.append("</table>")
+    rows += grid
     if bad:
-        rows.append("<h2 class=fail>Over threshold</h2>" + "".join(check_html(c, True) for c in bad))
+        rows.append("<h2 class=fail>Over threshold: full rows</h2>" + "".join(check_html(c, True) for c in bad))
     for run in runs:
         rows.append(f"<h2 id='{e(run.scene)}'>{e(run.scene)}</h2>")
         rows.append(f"<details><summary>frame plan: passes run and skipped, variants</summary>"
@@ -332,7 +385,18 @@ def write_report(report_dir: Path, runs: list[SceneRun], checks: list[Check], ru
     style = ("body{font-family:sans-serif;margin:1em} .fail{color:#b00} .pass{color:#070}"
              " td,th{border:1px solid #ccc;padding:4px 8px} table{border-collapse:collapse}"
              " details.check{margin:2px 0} figure{display:inline-block;margin:4px}"
-             " img{image-rendering:pixelated;border:1px solid #888} summary{cursor:pointer}")
+             " img{image-rendering:pixelated;border:1px solid #888} summary{cursor:pointer}"
+             " table.grid td{vertical-align:top} td.fail{background:#fee;outline:2px solid #d00}"
+             " .thumbs{display:grid;grid-template-columns:repeat(2,56px);gap:3px}"
+             " .thumb img{width:56px;height:auto;display:block;image-rendering:auto}"
+             " .card .thumb img{width:96px} .thumb.fail img{outline:3px solid #d00;outline-offset:-1px}"
+             " .cards{display:flex;flex-wrap:wrap;gap:8px} .card{border:2px solid #d00;padding:4px;background:#fee}"
+             " .card figure{margin:2px} .card figcaption{font-size:small}")
+    # a link to a folded row unfolds it
+    script = ("<script>function openTarget(){const d=document.getElementById(decodeURIComponent(location.hash.slice(1)));"
+              "if(d&&d.tagName==='DETAILS'){d.open=true;d.scrollIntoView()}}"
+              "addEventListener('hashchange',openTarget);openTarget()</script>")
     path = report_dir / "index.html"
-    path.write_text(f"<!doctype html><meta charset=utf-8><title>toonflect verify</title><style>{style}</style>{''.join(rows)}\n")
+    path.write_text(f"<!doctype html><meta charset=utf-8><title>toonflect verify</title><style>{style}</style>"
+                    f"{''.join(rows)}{script}\n")
     return path
