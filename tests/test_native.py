@@ -577,3 +577,26 @@ def test_timings(compiled):
     print(f"\nglsl_to_spirv first {first * 1e3:.1f} ms, then {later * 1e3:.2f} ms; "
           f"naga_translate (4 targets, validated) {translate * 1e3:.2f} ms")
     assert later < 0.05 and translate < 0.5
+
+
+def test_naga_translate_reports_gap_fills_and_sampler_offset(pool):
+    """The passes on naga's input are named in the reply: gap_fills (top level and in the
+    reflection), combined_samplers with the requested sampler_binding_offset; a bad offset is
+    a refused request, not a crash."""
+    src = textwrap.dedent("""\
+        #version 450
+        layout(input_attachment_index = 0, set = 0, binding = 1) uniform subpassInput a;
+        layout(set = 0, binding = 2) uniform sampler2D t;
+        layout(location = 2) in struct { vec4 c; vec2 uv; } In;
+        layout(location = 0) out vec4 o;
+        void main() { o = subpassLoad(a) * In.c + texture(t, In.uv); }
+        """)
+    spv = pool.call({"op": "glsl_to_spirv", "source": src, "stage": "frag", "name": "f.frag", "target_env": "vulkan1.1"})
+    assert spv["ok"], spv["log"]
+    r = pool.call({"op": "naga_translate", "spirv": spv["spirv"], "sampler_binding_offset": 10})
+    assert r["ok"], r["log"]
+    assert r["gap_fills"] == ["subpass_input", "struct_varyings"] == r["reflection"]["gap_fills"]
+    assert [(c["name"], c["binding"], c["sampler_binding"]) for c in r["combined_samplers"]] == [("t", 2, 12)]
+    assert sorted(i["location"] for i in r["reflection"]["inputs"]) == [2, 3]
+    bad = pool.call({"op": "naga_translate", "spirv": spv["spirv"], "sampler_binding_offset": -1})
+    assert bad["ok"] is False and "sampler_binding_offset must be a non-negative integer" in bad["error"]
