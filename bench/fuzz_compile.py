@@ -342,7 +342,7 @@ def figure(res: dict, jobs: int) -> str:
               f"in {res['seconds']:.0f} s.", "",
               "| outcome | mutants | what it is |", "| --- | ---: | --- |"]
     what = {"ok": "every target ok or unsupported with its reason",
-            "error1": "exit 1, every error line names the file (and line where glslang gives one)",
+            "error1": "exit 1, every error names the file (and the line where glslang gives one) on its first line",
             "error2": "exit 2: one located line (a usage or file-system error: an include outside the folders, a loop)",
             "unlocated": "an error line naming no file", "internal": "`toonflect: internal error` or an exception",
             "hang": "over the time limit", "crash": "the worker or toonflect-native died"}
