@@ -343,7 +343,7 @@ def figure(res: dict, jobs: int) -> str:
               "| outcome | mutants | what it is |", "| --- | ---: | --- |"]
     what = {"ok": "every target ok or unsupported with its reason",
             "error1": "exit 1, every error names the file (and the line where glslang gives one) on its first line",
-            "error2": "exit 2: one located line (a usage or file-system error: an include outside the folders, a loop)",
+            "error2": "exit 2: one located line (a file-system error at an `#include` line, such as a name too long)",
             "unlocated": "an error line naming no file", "internal": "`toonflect: internal error` or an exception",
             "hang": "over the time limit", "crash": "the worker or toonflect-native died"}
     lines += [f"| {o} | {c[o]:,} | {what[o]} |" for o in OUTCOMES]

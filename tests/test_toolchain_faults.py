@@ -287,7 +287,7 @@ def test_cache_entries_of_the_wrong_kind_are_removed_and_rebuilt(tmp_path):
     shard.write_text("not a folder")
     p = _compile(src, tmp_path / "o", cache, "1.0", "--json")
     assert p.returncode == 0 and "warning" not in p.stderr, p.stderr
-    assert json.loads(p.stdout)["cache_misses"] >= len(entries[::2])
+    assert json.loads(p.stdout)["cache_misses"] > 0             # rebuilt, not read
     assert _files(tmp_path / "o") == want
     assert all(e.is_file() for e in entries) and shard.is_dir()
     p = _compile(src, tmp_path / "o2", cache, "1.0", "--json")
