@@ -6,7 +6,9 @@
 #   - builds a minimal Debian 12 (bookworm) root with debootstrap (--variant=minbase, plus only
 #     git and make: what a user needs to get the repository and type `make`), with this
 #     machine's apt sources (/etc/apt/sources.list and sources.list.d/*.list|*.sources, and the
-#     keyrings they name), so bookworm-security's cargo-web 1.96 and chromium are found;
+#     keyrings they name), so bookworm-security's cargo-web 1.96 and chromium are found, and
+#     its local certificate authorities (/usr/local/share/ca-certificates/*.crt), so the
+#     package registries can be reached through the same network as here;
 #   - mounts /proc, /sys and /dev (with /dev/pts, and a private /dev/shm) into it, copies
 #     /etc/resolv.conf, and clones this repository's HEAD into /root/toonflect (committed work
 #     only: a file that is not committed is not there);
@@ -112,6 +114,13 @@ prepare_root() {
   done
   cp -a /etc/apt/trusted.gpg.d/. "$ROOT/etc/apt/trusted.gpg.d/" 2>/dev/null || true
   cp /etc/resolv.conf "$ROOT/etc/resolv.conf"
+  # this machine's own certificate authorities (Debian's place for them: a TLS-inspecting
+  # proxy's CA, say), so the registries answer in the root as they do here; the root's
+  # ca-certificates (installed by setup) adds them to its bundle
+  if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+    mkdir -p "$ROOT/usr/local/share/ca-certificates" && cp /usr/local/share/ca-certificates/*.crt "$ROOT/usr/local/share/ca-certificates/"
+    [ ! -x "$ROOT/usr/sbin/update-ca-certificates" ] || chroot "$ROOT" update-ca-certificates >/dev/null
+  fi
   mnt "$ROOT/proc" -t proc proc &&
   rbind /sys "$ROOT/sys" && rbind /dev "$ROOT/dev" &&
   mnt "$ROOT/dev/shm" -t tmpfs -o mode=1777 shm &&
