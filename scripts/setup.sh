@@ -54,7 +54,8 @@ NATIVE=toolchain/native/target/release/toonflect-native
 if [ ! -x "$NATIVE" ] || [ -n "$(find toolchain/native/src toolchain/native/Cargo.toml toolchain/native/Cargo.lock toolchain/native/build.rs -newer "$NATIVE" 2>/dev/null | head -1)" ]; then
   command -v cargo >/dev/null || { echo "setup: cargo not found after installing cargo-web" >&2; exit 2; }
   say "building toolchain/native (cargo build --release --locked)"
-  (cd toolchain/native && cargo build --release --locked --quiet)
+  (cd toolchain/native && cargo build --release --locked --quiet) \
+    || { echo "setup: cargo build of toolchain/native failed (its errors are above)" >&2; exit 2; }
   touch "$NATIVE"
 fi
 
