@@ -124,7 +124,7 @@ prepare_root() {
   mnt "$ROOT/proc" -t proc proc &&
   rbind /sys "$ROOT/sys" && rbind /dev "$ROOT/dev" &&
   mnt "$ROOT/dev/shm" -t tmpfs -o mode=1777 shm &&
-  git clone -q --no-local "$REPO" "$ROOT/root/toonflect"
+  git clone -q --no-local "$REPO" "$ROOT/root/toonflect" && git -C "$ROOT/root/toonflect" checkout -q "$COMMIT"
 }
 
 say "root: $ROOT (Debian 12 from $MIRROR); repository: $COMMIT"
