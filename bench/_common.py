@@ -173,3 +173,26 @@ def scene_variant_text(scene_path, edit) -> str:
     data = tomllib.loads(Path(scene_path).read_text())
     edit(data)
     return toml_dumps(data)
+
+
+def timed_run(cmd: list, env: dict | None = None, cwd: Path = ROOT) -> float:
+    """Wall seconds of running `cmd` to completion; a failure ends the bench with its output."""
+    import time
+    t0 = time.perf_counter()
+    p = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise SystemExit(f"failed ({p.returncode}): {shlex.join(str(c) for c in cmd)}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
+    return dt
+
+
+def profile_cumulative(args: list, env: dict, phases, tmp: Path) -> list[tuple[str, float]]:
+    """Run `python -m cProfile -m ARGS` once; for each (label, file suffix, function name) of
+    `phases`, the cumulative seconds cProfile gives that function ("~" for built-ins)."""
+    import pstats
+    prof = Path(tmp) / "run.prof"
+    subprocess.run([sys.executable, "-m", "cProfile", "-o", str(prof), "-m", *[str(a) for a in args]],
+                   cwd=ROOT, env=env, capture_output=True, check=True)
+    stats = pstats.Stats(str(prof)).stats
+    return [(label, sum(v[3] for (f, _, n), v in stats.items() if n == name and (f == suffix or f.endswith(suffix))))
+            for label, suffix, name in phases]

@@ -10,9 +10,14 @@ Reports medians of N runs (default 5), side by side in one run on one machine:
              run one after another, with the same validation: spirv-val; naga (WGSL parse and
              validate); glslangValidator's HLSL front end on the rewritten copy; glslangValidator
              in the ES profile; tint on the WGSL when installed
-Goals (issue 2): cold >= 20x faster than naive; noop < 0.25 s and < 5% of cold.
+Goals: cold >= 20x faster than naive; noop < 0.25 s and < 5% of cold. Then one more cold
+build under cProfile gives where its time goes (cumulative seconds per phase, in the Python
+process; the native workers' own work shows as the time the build waits on them).
 
-    .venv/bin/python bench/bench_build.py [--runs 5] [--json out.json]
+Writes docs/figures/build.md (min / median / max of every case, the ratios against the
+goals, the phases; date, machine, tools, command; says whether tint validated the WGSL).
+
+    .venv/bin/python bench/bench_build.py [--runs 5] [--json out.json] [--no-write]
 """
 from __future__ import annotations
 
@@ -20,16 +25,13 @@ import argparse
 import json
 import os
 import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "toolchain"))
-
+from _common import ROOT, figure_header, figure_meta, profile_cumulative, spread, timed_run   # noqa: E402  (sets sys.path)
 from toonflect import recipe  # noqa: E402
 
 TOONFLECT = [sys.executable, "-m", "toonflect"]
@@ -47,18 +49,9 @@ def naga_cli() -> str:
     return exe
 
 
-def run(cmd, env=None, cwd=ROOT):
-    t = time.perf_counter()
-    p = subprocess.run(cmd, env=env, cwd=cwd, capture_output=True, text=True)
-    dt = time.perf_counter() - t
-    if p.returncode != 0:
-        raise SystemExit(f"failed: {' '.join(map(str, cmd))}\n{p.stderr}")
-    return dt
-
-
 def toonflect_build(tree: Path, out: Path, cache: Path) -> float:
     env = dict(os.environ, TOONFLECT_CACHE_DIR=str(cache))
-    return run(TOONFLECT + ["build", "--shaders", tree / "shaders", "--include", tree / "include", "--out", out], env)
+    return timed_run(TOONFLECT + ["build", "--shaders", tree / "shaders", "--include", tree / "include", "--out", out], env)
 
 
 def naive_jobs(tree: Path):
@@ -124,10 +117,47 @@ def rewritten_hlsl(tree: Path) -> dict:
     return out
 
 
+PHASES = (  # (label, file suffix, function name) of a cold build's profile
+    ("whole build (build.build)", "toonflect/build.py", "build"),
+    ("recipes and target definitions read and validated (recipe.load_all)", "toonflect/recipe.py", "load_all"),
+    ("compile + translate + validate (Compiler.compile, waits on the native workers)", "toonflect/compiler.py", "compile"),
+    ("  of which tint on the WGSL (one process per file)", "toonflect/compiler.py", "_tint"),
+    ("writing the pack (writer.write_tree: atomic, one syncfs)", "toonflect/writer.py", "write_tree"),
+    ("  of which making it durable (writer._durable)", "toonflect/writer.py", "_durable"),
+)
+
+
+def write_md(res: dict, phases: list, n_jobs: int, runs: int, meta: dict) -> str:
+    m = {k: spread(v) for k, v in res.items()}
+    ratio = m["naive"]["median"] / m["cold"]["median"]
+    tint = shutil.which("tint")
+    lines = figure_header("Build time: toonflect build against the naive script", "bench/bench_build.py", meta)
+    lines += [f"The pack's {n_jobs} variant-stages, {runs} runs, every case side by side in each run; seconds, "
+              f"min / median / max. WGSL validated by naga{' and tint (' + tint + ')' if tint else ' only (tint is not installed: scripts/setup.sh does not install it)'}.",
+              "", "| case | min | median | max | what it is |", "| --- | ---: | ---: | ---: | --- |"]
+    what = {"cold": "empty cache: every stage compiled, translated and validated",
+            "noop": "nothing changed: the up-to-date stamp answers",
+            "edit": "one include edited (include/toon_ramp.glsl): its users recompiled",
+            "touch": "that include touched, not changed: inputs re-read and hashed, nothing compiled",
+            "naive": "one glslangValidator / naga / spirv-val (/ tint) process per variant, stage and target, same validation"}
+    for k in ("cold", "noop", "touch", "edit", "naive"):
+        lines.append(f"| {k} | {m[k]['min']:.3f} | {m[k]['median']:.3f} | {m[k]['max']:.3f} | {what[k]} |")
+    noop = m["noop"]["median"]
+    lines += ["", "| goal | measured (medians) | reached |", "| --- | --- | --- |",
+              f"| naive / cold >= 20x | {ratio:.1f}x | {'yes' if ratio >= 20 else 'no'} |",
+              f"| no-op < 0.25 s | {noop:.3f} s | {'yes' if noop < 0.25 else 'no'} |",
+              f"| no-op / cold < 5% | {100 * noop / m['cold']['median']:.1f}% | {'yes' if noop / m['cold']['median'] < 0.05 else 'no'} |",
+              "", "Where a cold build's time goes (one more cold build under cProfile, cumulative seconds; cProfile "
+              "slows the Python side a little):", "", "| phase | s |", "| --- | ---: |"]
+    lines += [f"| {label} | {sec:.3f} |" for label, sec in phases]
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--json", type=Path)
+    ap.add_argument("--no-write", action="store_true")
     args = ap.parse_args()
     naga = naga_cli()
     res = {k: [] for k in ("cold", "noop", "edit", "touch", "naive")}
@@ -149,19 +179,18 @@ def main():
             res["touch"].append(toonflect_build(tree, out, cache))
             res["naive"].append(naive(tree, tmp / f"naive{i}", naga, fixed))
             print(f"run {i + 1}/{args.runs}: " + ", ".join(f"{k} {v[-1]:.3f}s" for k, v in res.items()), file=sys.stderr)
-    med = {k: statistics.median(v) for k, v in res.items()}
-    print(f"toonflect build benchmark: medians of {args.runs} runs, {n_jobs} variant-stages, "
-          f"{os.cpu_count()} cores")
-    print(f"{'case':8} {'median s':>9} {'min s':>8} {'max s':>8}")
-    for k, v in res.items():
-        print(f"{k:8} {med[k]:9.3f} {min(v):8.3f} {max(v):8.3f}")
-    ratio = med["naive"] / med["cold"]
-    print(f"naive / cold      = {ratio:6.1f}x   (goal >= 20x)")
-    print(f"noop              = {med['noop']:.3f} s   (goal < 0.25 s)")
-    print(f"noop / cold       = {100 * med['noop'] / med['cold']:5.1f}%   (goal < 5%)")
-    print(f"edit / cold       = {100 * med['edit'] / med['cold']:5.1f}%")
+        env = dict(os.environ, TOONFLECT_CACHE_DIR=str(tmp / "cache-prof"))
+        phases = profile_cumulative(["toonflect", "build", "--shaders", tree / "shaders", "--include", tree / "include",
+                                     "--out", tmp / "out-prof"], env, PHASES, tmp)
+    meta = figure_meta()
+    text = write_md(res, phases, n_jobs, args.runs, meta)
+    print(text)
     if args.json:
-        args.json.write_text(json.dumps({"runs": res, "median": med, "naive_over_cold": ratio}, indent=1))
+        args.json.write_text(json.dumps({"runs": res, "phases": phases, "meta": meta}, indent=1))
+    if not args.no_write:
+        out = ROOT / "docs" / "figures" / "build.md"
+        out.write_text(text)
+        print(f"wrote {out.relative_to(ROOT)}", file=sys.stderr)
 
 
 if __name__ == "__main__":

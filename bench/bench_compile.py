@@ -20,7 +20,7 @@ Contract
   team's CI loop that collects results would; its failures are counted, not timed apart.
 - Runs alternate (toonflect, loop) `--runs` times; the figure reports min / median / max
   of each and the ratio of medians, then where toonflect's time goes: one more cold run
-  under cProfile (compile/translate, tint, gap fills, writing OUT and its fsyncs) and
+  under cProfile (compile/translate, tint, gap fills, writing OUT and making it durable) and
   toonflect-native's own per-phase timings. Where the ratio is below 10x it says so.
 - Writes docs/figures/compile.md (header: bench/_common.py figure_header) unless
   `--no-write`; prints the same table.
@@ -39,7 +39,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import ROOT, figure_header, figure_meta, spread  # noqa: E402
+from _common import ROOT, figure_header, figure_meta, profile_cumulative, spread  # noqa: E402
 
 CORPUS = ROOT / "tests" / "corpus"
 FIGURE = ROOT / "docs" / "figures" / "compile.md"
@@ -133,25 +133,16 @@ PROFILED = (  # (label, file suffix, function name) of the cold run's profile
     ("compile + translate + validate (Compiler.compile, waits on the native workers)", "toonflect/compiler.py", "compile"),
     ("  of which tint on the WGSL (one process per file)", "toonflect/compiler.py", "_tint"),
     ("  of which the HLSL inverse gap fill's second compile", "toonflect/tree.py", "_gap_fills"),
-    ("writing OUT (writer.write_tree: atomic, fsync'd temporaries)", "toonflect/writer.py", "write_tree"),
-    ("  of which fsync", "~", "<built-in method posix.fsync>"),
+    ("writing OUT (writer.write_tree: atomic, one syncfs)", "toonflect/writer.py", "write_tree"),
+    ("  of which making it durable (writer._durable)", "toonflect/writer.py", "_durable"),
 )
 
 
 def profile_phases(tree: Path, tmp: Path) -> list[tuple[str, float]]:
     """One more cold `toonflect compile` under cProfile: cumulative seconds of its phases."""
-    import pstats
-    prof = tmp / "compile.prof"
     env = dict(os.environ, TOONFLECT_CACHE_DIR=str(tmp / "cache-prof"))
-    subprocess.run([sys.executable, "-m", "cProfile", "-o", str(prof), "-m", "toonflect", "compile", str(tree),
-                    "--out", str(tmp / "out-prof"), "--require", "spirv", "--json"],
-                   cwd=ROOT, env=env, capture_output=True, check=True)
-    stats = pstats.Stats(str(prof)).stats
-    out = []
-    for label, suffix, name in PROFILED:
-        ct = sum(v[3] for (f, _, n), v in stats.items() if n == name and (f == suffix or f.endswith(suffix)))
-        out.append((label, ct))
-    return out
+    return profile_cumulative(["toonflect", "compile", tree, "--out", tmp / "out-prof", "--require", "spirv", "--json"],
+                              env, PROFILED, tmp)
 
 
 def native_phases(tree: Path, rels: list[str]) -> dict:

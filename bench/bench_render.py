@@ -21,13 +21,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
-from _common import ROOT, figure_header, figure_meta, med, spread   # noqa: E402  (sets sys.path)
+from _common import ROOT, figure_header, figure_meta, med, spread, timed_run   # noqa: E402  (sets sys.path)
 from toonflect.cache import Cache                       # noqa: E402
 from toonflect.paths import TARGETS, cache_dir          # noqa: E402
 from toonflect_harness import planner, runtimes         # noqa: E402
@@ -60,22 +58,13 @@ def frame_costs(scene_name: str, rt_name: str, runs: int, tmp: Path) -> dict:
             "gpu_ms_per_pass": {k: med(v) for k, v in passes.items()}}
 
 
-def timed(cmd: list, env=None) -> float:
-    t0 = time.perf_counter()
-    p = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
-    dt = time.perf_counter() - t0
-    if p.returncode != 0:
-        raise SystemExit(f"failed ({p.returncode}): {' '.join(map(str, cmd))}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
-    return dt
-
-
 def verify_costs(rts: list[str], runs: int, tmp: Path) -> dict:
     out = {"verify": [], **{rt: [] for rt in rts}}
     env = dict(os.environ)
     for i in range(runs):
-        out["verify"].append(timed(TOONFLECT + ["verify", "--report", tmp / f"report{i}"], env))
+        out["verify"].append(timed_run(TOONFLECT + ["verify", "--report", tmp / f"report{i}"], env))
         for rt in rts:
-            out[rt].append(timed(TOONFLECT + ["render", "--runtime", rt, "--out", tmp / f"render{i}-{rt}"], env))
+            out[rt].append(timed_run(TOONFLECT + ["render", "--runtime", rt, "--out", tmp / f"render{i}-{rt}"], env))
         print(f"verify run {i + 1}/{runs}: {out['verify'][-1]:.1f} s", file=sys.stderr)
     return {k: spread(v) for k, v in out.items()}
 

@@ -1,4 +1,5 @@
-"""Shared test fixtures: run the real `toonflect` command, and one freshly built pack."""
+"""Shared test fixtures: run the real `toonflect` command, one freshly built pack, and a
+benchmark module of bench/ imported by name (`import_bench`)."""
 from __future__ import annotations
 
 import json
@@ -42,3 +43,13 @@ def shader_tree(tmp_path):
     shutil.copytree(ROOT / "shaders", tmp_path / "shaders")
     shutil.copytree(ROOT / "include", tmp_path / "include")
     return tmp_path
+
+
+def import_bench(name: str):
+    """The module bench/<name>.py (bench/ is on sys.path while it imports, as when a bench runs)."""
+    import importlib
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        return importlib.import_module(name)
+    finally:
+        sys.path.remove(str(ROOT / "bench"))

@@ -2,23 +2,19 @@
 and the type V transmission dimension on reflectors (1 run, scales 1 and 1/2, vulkan-spirv)."""
 from __future__ import annotations
 
-import importlib
-import sys
 import tomllib
 from pathlib import Path
 
 import pytest
+
+from conftest import import_bench
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def bench():
-    sys.path.insert(0, str(ROOT / "bench"))
-    try:
-        yield importlib.import_module("bench_reflect")
-    finally:
-        sys.path.remove(str(ROOT / "bench"))
+    return import_bench("bench_reflect")
 
 
 def test_scene_variants_round_trip(bench):

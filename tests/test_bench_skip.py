@@ -2,13 +2,13 @@
 core bench on two rows, 1 run, vulkan-spirv only (nothing written into docs/)."""
 from __future__ import annotations
 
-import importlib
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from conftest import import_bench
 
 ROOT = Path(__file__).resolve().parents[1]
 RT = "vulkan-spirv"
@@ -16,11 +16,7 @@ RT = "vulkan-spirv"
 
 @pytest.fixture(scope="module")
 def bench():
-    sys.path.insert(0, str(ROOT / "bench"))
-    try:
-        yield importlib.import_module("bench_skip")
-    finally:
-        sys.path.remove(str(ROOT / "bench"))
+    return import_bench("bench_skip")
 
 
 def _plans(bench, case, tmp_path):

@@ -3,23 +3,19 @@ reflectors / pane_b (vulkan-spirv), checked against the NumPy model of the blend
 --out and --no-write, writing only into a temporary folder."""
 from __future__ import annotations
 
-import importlib
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from conftest import import_bench
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def bench():
-    sys.path.insert(0, str(ROOT / "bench"))
-    try:
-        yield importlib.import_module("bench_type_v")
-    finally:
-        sys.path.remove(str(ROOT / "bench"))
+    return import_bench("bench_type_v")
 
 
 @pytest.fixture(scope="module")

@@ -508,3 +508,25 @@ def test_mangled_shaders_give_diagnostics_never_a_traceback(tmp_path):
     unreported = [f.name for f in files if f.name not in named]
     assert not unreported, f"damaged files without an error: {unreported}\n{p.stderr}"
     assert not [q for q in (tmp_path / "out").rglob("*") if q.is_file() and q.name != "manifest.json"]
+
+
+def test_every_pack_stage_compiles_with_plain_glslang(tmp_path):
+    """A team may compile the pack's sources with its own glslangValidator (no toonflect
+    preprocessor, whose includes are once per stage): every stage of every variant must
+    still compile, so no stage includes a file twice."""
+    import shutil as _shutil
+    from toonflect import recipe
+    if _shutil.which("glslangValidator") is None:
+        pytest.skip("glslangValidator is not installed")
+    n = 0
+    for tech in recipe.load_all(ROOT / "shaders").values():
+        variants, _ = tech.variants()
+        for v in variants:
+            for st in tech.stages:
+                kind = {"vertex": "vert", "fragment": "frag", "compute": "comp"}[tech.stage_kind(st)]
+                p = subprocess.run(["glslangValidator", "-V", "--target-env", "vulkan1.1", "-S", kind,
+                                    f"-I{ROOT / 'include'}", *[f"-D{k}={x}" for k, x in v.defines_for(tech, st).items()],
+                                    str(tech.folder / st), "-o", str(tmp_path / "s.spv")], capture_output=True, text=True)
+                assert p.returncode == 0, f"{tech.name}/{v.name}/{st}:\n{p.stdout}{p.stderr}"
+                n += 1
+    assert n > 50

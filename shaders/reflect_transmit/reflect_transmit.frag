@@ -8,7 +8,6 @@
 #include "object_pars.glsl"
 #include "reflect_transmit_pars.glsl"
 #include "projective_uv.glsl"
-#include "projective_uv_safe.glsl"
 #include "reflect_transmit_blend.glsl"
 #include "curvature_highlight.glsl"
 #include "outline_gbuffer.glsl"

@@ -4,13 +4,15 @@ Contract
 - A reader never sees a `manifest.json` whose hashes do not match the files beside it.
   The write has two phases:
   1. every file whose bytes change (the manifest and an "incomplete" marker too) is written
-     to a temporary file `.<name>.<random>.tmp` beside its destination and fsync'd. Nothing
+     to a temporary file `.<name>.<random>.tmp` beside its destination, and then all are
+     made durable at once (`syncfs(2)` of the output's file system; where that is missing,
+     an fsync of each: one journal commit instead of one per file). Nothing
      the pack holds is touched yet: an error here (disk full, read-only, a name the file
      system refuses) removes the temporary files and leaves the old pack as it was.
   2. the marker `OUT/.toonflect-incomplete` is renamed into place and the old manifest is
      deleted (both made durable, fsync of the folder), then the files are renamed over the
-     old ones and the files the run did not produce are removed, then the new manifest is
-     renamed into place and the marker deleted. When only the manifest changes, phase 2 is
+     old ones and the files the run did not produce are removed, made durable at once the
+     same way, then the new manifest is renamed into place and the marker deleted. When only the manifest changes, phase 2 is
      its one rename.
   So a run killed at any point leaves either the old complete pack (with at most stale
   temporary files), or the marker and no manifest (or the marker beside the new, complete
@@ -29,6 +31,7 @@ Contract
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import fcntl
 import os
 import re
@@ -117,8 +120,51 @@ def _fsync_dir(d: Path) -> None:
         os.close(fd)
 
 
+def _syncfs(d: Path) -> bool:
+    """Flush the file system holding folder `d` to disk (Linux `syncfs(2)`): one journal
+    commit for every file written. False where the call does not exist; an error is OSError."""
+    try:
+        fn = ctypes.CDLL(None, use_errno=True).syncfs
+    except (OSError, AttributeError):
+        return False
+    fd = os.open(d, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        if fn(fd) != 0:
+            e = ctypes.get_errno()
+            raise OSError(e, os.strerror(e), str(d))
+    finally:
+        os.close(fd)
+    return True
+
+
+def _syncfs_available() -> bool:
+    try:
+        ctypes.CDLL(None).syncfs
+        return True
+    except (OSError, AttributeError):
+        return False
+
+
+def _durable(out: Path, files) -> None:
+    """Every file in `files` (and the folders holding them) on disk: syncfs of `out`'s file
+    system, else an fsync of each file and folder."""
+    if _syncfs(out):
+        return
+    dirs = set()
+    for f in files:
+        fd = os.open(f, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        dirs.add(Path(f).parent)
+    for d in sorted(dirs):
+        _fsync_dir(d)
+
+
 def _temp_beside(path: Path, data: bytes, made: list[Path]) -> Path:
-    """`data` in a new fsync'd temporary file beside `path` (mode 0644 less the umask)."""
+    """`data` in a new temporary file beside `path` (mode 0644 less the umask); made durable
+    with the others by `_durable`."""
     missing = []
     for d in [path.parent, *path.parent.parents]:
         if d.exists():
@@ -130,8 +176,6 @@ def _temp_beside(path: Path, data: bytes, made: list[Path]) -> Path:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
         os.chmod(tmp, 0o666 & ~_umask())
     except BaseException:
         with contextlib.suppress(OSError):
@@ -223,6 +267,8 @@ def _write_locked(out: Path, files: dict[str, bytes], owned_dirs: list[str], rep
             dest = out / rel
             step()
             temps[rel] = _temp_beside(dest, data, made)
+        dest = out
+        _durable(out, temps.values())
     except OSError as e:
         for t in temps.values():
             with contextlib.suppress(OSError):
@@ -266,9 +312,11 @@ def _write_locked(out: Path, files: dict[str, bytes], owned_dirs: list[str], rep
                 if p.is_dir() and not p.is_symlink() and not any(p.iterdir()):
                     p.rmdir()
                     dirs.add(p.parent)
-    for d in sorted(dirs):
-        if d.is_dir():
-            _fsync_dir(d)
+    if temps or stale:
+        _durable(out, [])        # the renames and deletions on disk before the manifest appears
+        for d in sorted(dirs):   # (without syncfs: each folder that changed)
+            if d.is_dir() and not _syncfs_available():
+                _fsync_dir(d)
     if MANIFEST in temps:
         step()
         os.replace(temps[MANIFEST], out / MANIFEST)
