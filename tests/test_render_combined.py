@@ -1,8 +1,9 @@
 """The render proof of what `toonflect compile` changes in a program (issue 8), on all 7
 runtimes: combined image samplers, 2D and cube (split into texture + sampler for every
 target but SPIR-V; the cube a FrameScript "cube" texture), a specialization constant at its default (WGSL override, folded for HLSL and
-GLSL ES) and a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
-Dawn, a plain uniform on GLES), each bit-exact with the pixels computed in the fixture
+GLSL ES), a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
+Dawn, a plain uniform on GLES) and inverse() (the HLSL writer's gap fill, rendered on
+vulkan-hlsl), each bit-exact with the pixels computed in the fixture
 (tests/fixtures/combined/scene.py), so equal to the reference too."""
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ if not hasattr(scene, "build"):
 from toonflect_harness import runtimes  # noqa: E402  (scene.py puts harness/ on sys.path)
 from toonflect_harness.result import ExecutorError  # noqa: E402
 
-SCRIPTS = ("combined", "cube", "push")
+SCRIPTS = ("combined", "cube", "push", "inverse")
 
 
 @pytest.fixture(scope="module")
