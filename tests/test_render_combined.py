@@ -2,8 +2,8 @@
 runtimes: combined image samplers, 2D and cube (split into texture + sampler for every
 target but SPIR-V; the cube a FrameScript "cube" texture), a specialization constant at its default (WGSL override, folded for HLSL and
 GLSL ES), a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
-Dawn, a plain uniform on GLES) and inverse() (the HLSL writer's gap fill, rendered on
-vulkan-hlsl), each bit-exact with the pixels computed in the fixture
+Dawn, a plain uniform on GLES) inverse() (the HLSL writer's gap fill, rendered on
+vulkan-hlsl) and struct-typed varyings (flattened for naga's targets), each bit-exact with the pixels computed in the fixture
 (tests/fixtures/combined/scene.py), so equal to the reference too."""
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ if not hasattr(scene, "build"):
 from toonflect_harness import runtimes  # noqa: E402  (scene.py puts harness/ on sys.path)
 from toonflect_harness.result import ExecutorError  # noqa: E402
 
-SCRIPTS = ("combined", "cube", "push", "inverse")
+SCRIPTS = ("combined", "cube", "push", "inverse", "varyings")
 
 
 @pytest.fixture(scope="module")
