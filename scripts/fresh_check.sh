@@ -13,7 +13,7 @@
 #     /etc/resolv.conf, and clones this repository's HEAD into /root/toonflect (committed work
 #     only: a file that is not committed is not there);
 #   - runs in it, as root with a clean environment: `make setup` (the first, fresh set-up),
-#     `make setup` again (idempotence: nothing to do), `make verify`, `make test`;
+#     `make setup` again (idempotence: nothing to do), `make verify`, `make test` (with -rs);
 #   - times each step, prints a table, and writes docs/figures/fresh-check.md (date, machine,
 #     command, commit, the versions installed in the root, each step's seconds and result);
 #     each step's output goes to build/fresh-check/<step>.log in this checkout;
@@ -128,13 +128,14 @@ prepare_root() {
 }
 
 say "root: $ROOT (Debian 12 from $MIRROR); repository: $COMMIT"
+LOAD0=$(cut -d' ' -f1 /proc/loadavg)
 failed=0
 if step debootstrap debootstrap --variant=minbase --include=git,make bookworm "$ROOT" "$MIRROR" &&
    step prepare prepare_root &&
    step setup in_root "make setup"; then
   step setup-again in_root 'out=$(make -s setup) && [ -z "$out" ] || { echo "a second set-up did something:"; echo "$out"; exit 1; }' || failed=1
   step verify in_root "make verify" || failed=1
-  step test in_root "make test" || failed=1
+  step test in_root "make test PYTEST_ARGS=-rs" || failed=1     # -rs: why each skipped test skipped
 else
   failed=1
 fi
@@ -145,7 +146,10 @@ VERSIONS=$(in_root 'for p in rustc-web cargo-web nodejs npm chromium python3 mes
 
 say "steps (seconds):"
 for l in "${STEPS[@]}"; do IFS=$'\t' read -r n s r <<<"$l"; printf '    %-12s %6s  %s\n' "$n" "$s" "$r"; done
+SUMMARY=$(grep -E '^=* ?[0-9]+ (passed|failed)' "$LOGS/test.log" 2>/dev/null | tail -1)
+SKIPS=$(grep -E '^SKIPPED' "$LOGS/test.log" 2>/dev/null)
 STEPS_TSV=$(printf '%s\n' "${STEPS[@]}") COMMIT=$COMMIT MIRROR=$MIRROR VERSIONS=${VERSIONS%; } \
+LOAD="$LOAD0, $(cut -d' ' -f1 /proc/loadavg)" SUMMARY=$SUMMARY SKIPS=$SKIPS \
 python3 - "$REPO" <<'EOF' || echo "fresh-check: could not write docs/figures/fresh-check.md" >&2
 import os, sys
 from pathlib import Path
@@ -162,12 +166,17 @@ what = {"debootstrap": "debootstrap --variant=minbase --include=git,make bookwor
         "test": "`make test`: the test suite"}
 meta = {"date": datetime.date.today().isoformat(), "command": "make fresh-check", "machine": machine(),
         "versions": {"installed in the root": os.environ.get("VERSIONS") or "(unknown)"}}
-lines = figure_header("A fresh Debian 12: set-up, verify and test", "scripts/fresh_check.sh", meta)
+lines = figure_header("A fresh Debian 12: set-up, verify and test", "scripts/fresh_check.sh", meta,
+                      " (shared with other work: load average (1 min) at the start and the end " + os.environ["LOAD"] + ")")
 lines[4:4] = [f"Commit: {os.environ['COMMIT']}; Debian mirror {os.environ['MIRROR']} with this machine's apt sources."]
 lines += ["| step | what | seconds | result |", "| --- | --- | --- | --- |"]
 lines += [f"| {n} | {what.get(n, n)} | {s} | {r} |" for n, s, r in steps]
 total = sum(int(s) for _, s, _ in steps)
 lines += [f"| total | | {total} | |", ""]
+if os.environ.get("SUMMARY"):
+    lines += [f"The test suite in the root: {os.environ['SUMMARY'].strip('= ')}."]
+    skips = os.environ.get("SKIPS", "").splitlines()
+    lines += ["Skipped there, and why:" if skips else "Nothing was skipped."] + [f"- `{l}`" for l in skips] + [""]
 (root / "docs" / "figures" / "fresh-check.md").write_text("\n".join(lines))
 print("[fresh-check] wrote docs/figures/fresh-check.md")
 EOF
