@@ -25,6 +25,7 @@ package (docs/adding-a-technique.md).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -84,6 +85,11 @@ class PlanContext:
     def sized(self, name: str, size: tuple[int, int]) -> str:
         """The texture name for a `size` version of a frame-sized texture."""
         return name if tuple(size) == tuple(self.scene.size) else f"{name}@{size[0]}x{size[1]}"
+
+    def scaled(self, scale: float) -> tuple[int, int]:
+        """The size of an offscreen view at `scale` times the frame (each side at least 1)."""
+        w, h = self.scene.size
+        return max(1, int(math.floor(w * scale + 0.5))), max(1, int(math.floor(h * scale + 0.5)))
 
     def depth(self, size) -> str:
         return self.sized("depth", size)

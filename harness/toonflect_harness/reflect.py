@@ -17,8 +17,6 @@ Contract
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from . import xform
@@ -51,8 +49,7 @@ def reflection_view(ctx, *, name: str, camera: str, texture: str, plane: np.ndar
                     clear: list, outlines: bool = True, scale: float = 1.0,
                     fov_y_deg: float | None = None) -> View:
     vp, eye, mview = mirrored_camera(ctx.scene, ctx.frame, plane, fov_y_deg)
-    w, h = ctx.scene.size
-    size = (max(1, int(math.floor(w * scale + 0.5))), max(1, int(math.floor(h * scale + 0.5))))
+    size = ctx.scaled(scale)
     return View(name=name, camera=camera, view_proj=vp, eye=eye, view=mview,
                 color=ctx.sized(texture, size), size=size, clear=clear, mirrored=True,
                 outlines=outlines, include=lambda o: ctx.technique_of(o).reflected,

@@ -33,6 +33,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import fcntl
+import functools
 import os
 import re
 import shutil
@@ -120,46 +121,37 @@ def _fsync_dir(d: Path) -> None:
         os.close(fd)
 
 
-def _syncfs(d: Path) -> bool:
-    """Flush the file system holding folder `d` to disk (Linux `syncfs(2)`): one journal
-    commit for every file written. False where the call does not exist; an error is OSError."""
+@functools.lru_cache(maxsize=1)
+def _syncfs_call():
+    """libc's syncfs, or None where it does not exist."""
     try:
-        fn = ctypes.CDLL(None, use_errno=True).syncfs
+        return ctypes.CDLL(None, use_errno=True).syncfs
     except (OSError, AttributeError):
-        return False
-    fd = os.open(d, os.O_RDONLY | os.O_DIRECTORY)
-    try:
-        if fn(fd) != 0:
-            e = ctypes.get_errno()
-            raise OSError(e, os.strerror(e), str(d))
-    finally:
-        os.close(fd)
-    return True
+        return None
 
 
-def _syncfs_available() -> bool:
-    try:
-        ctypes.CDLL(None).syncfs
-        return True
-    except (OSError, AttributeError):
-        return False
-
-
-def _durable(out: Path, files) -> None:
-    """Every file in `files` (and the folders holding them) on disk: syncfs of `out`'s file
-    system, else an fsync of each file and folder."""
-    if _syncfs(out):
+def _durable(out: Path, files=(), dirs=()) -> None:
+    """`files` and folders `dirs` on disk: one syncfs(2) of `out`'s file system (one journal
+    commit for everything written), else an fsync of each file and folder."""
+    fn = _syncfs_call()
+    if fn is not None:
+        fd = os.open(out, os.O_RDONLY | os.O_DIRECTORY)
+        try:
+            if fn(fd) != 0:
+                e = ctypes.get_errno()
+                raise OSError(e, os.strerror(e), str(out))
+        finally:
+            os.close(fd)
         return
-    dirs = set()
     for f in files:
         fd = os.open(f, os.O_RDONLY)
         try:
             os.fsync(fd)
         finally:
             os.close(fd)
-        dirs.add(Path(f).parent)
-    for d in sorted(dirs):
-        _fsync_dir(d)
+    for d in sorted(set(dirs) | {Path(f).parent for f in files}):
+        if d.is_dir():
+            _fsync_dir(d)
 
 
 def _temp_beside(path: Path, data: bytes, made: list[Path]) -> Path:
@@ -313,10 +305,7 @@ def _write_locked(out: Path, files: dict[str, bytes], owned_dirs: list[str], rep
                     p.rmdir()
                     dirs.add(p.parent)
     if temps or stale:
-        _durable(out, [])        # the renames and deletions on disk before the manifest appears
-        for d in sorted(dirs):   # (without syncfs: each folder that changed)
-            if d.is_dir() and not _syncfs_available():
-                _fsync_dir(d)
+        _durable(out, dirs=dirs)     # the renames and deletions on disk before the manifest appears
     if MANIFEST in temps:
         step()
         os.replace(temps[MANIFEST], out / MANIFEST)

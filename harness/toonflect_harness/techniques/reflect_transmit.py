@@ -18,8 +18,6 @@ planar surface faces away from the viewer; the graph then culls both views' pass
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .. import reflect, textures, xform
@@ -83,9 +81,7 @@ class ReflectTransmit(Technique):
                                         texture=f"reflection.{obj.name}", plane=plane, by=obj.name, clear=bg,
                                         outlines=both or p["importance"] == "reflection",
                                         scale=p["reflection_scale"], fov_y_deg=p["fov_deg"] if curved else None)
-        w, h = ctx.scene.size
-        s = p["transmission_scale"]
-        size = (max(1, int(math.floor(w * s + 0.5))), max(1, int(math.floor(h * s + 0.5))))
+        size = ctx.scaled(p["transmission_scale"])
         tview = View(name=f"behind.{obj.name}", camera=f"{obj.name}.behind", view_proj=view.view_proj, eye=view.eye,
                      view=view.view, color=ctx.sized(f"transmission.{obj.name}", size), size=size, clear=bg,
                      mirrored=view.mirrored, outlines=both or p["importance"] == "transmission",

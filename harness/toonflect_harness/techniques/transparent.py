@@ -72,7 +72,7 @@ class Transparent(Technique):
             raise PlanError(f"{at}.params.streaks: required when highlight = true (a name from [textures])")
 
     def cull(self, ctx, obj, p, view):
-        if ctx.skip and not p["highlight"] and not p["flatten"]:
+        if not p["highlight"] and not p["flatten"]:
             return "highlight and flatten are off: the glass draws nothing"
         return None
 
