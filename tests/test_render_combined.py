@@ -64,6 +64,9 @@ def test_the_manifest_says_what_each_target_made_of_them(built):
     assert all(spec["targets"][t] == {"folded": 2} for t in ("hlsl", "glsl300es", "glsl310es"))
     cs = m["combined.frag"]["combined_samplers"][0]
     assert (cs["binding"], cs["sampler_binding"]) == (0, 100)
+    assert cs["targets"]["hlsl"]["texture"]["register"] == "t0"
+    assert cs["targets"]["hlsl"]["sampler"]["heap"] == "nagaSamplerHeap"   # naga's sampler heap, index 100
+    assert cs["targets"]["hlsl"]["sampler"]["index"] == 100
     cube = m["cube.frag"]["combined_samplers"][0]
     assert (cube["name"], cube["binding"], cube["sampler_binding"]) == ("env", 1, 101)
     assert "texture_cube<f32>" in (built["cube"]["dir"].parent / "compiled" / "pack" / "wgsl" / "cube.frag.wgsl").read_text()

@@ -166,6 +166,33 @@ def test_glsl_es_binding_names_exist_in_the_text(built_pack):
                     assert g["sampler_uniforms"], (key, t, r["name"])
 
 
+def test_hlsl_resource_entries_name_what_the_text_declares(built_pack):
+    """Every resource's `targets.hlsl` says where the shipped HLSL puts it: a register and space
+    its declaration carries, or, for a sampler, the heap slot its `static const SamplerState`
+    reads (never an empty entry for a resource the text declares)."""
+    pack, _, manifest = built_pack
+    seen = set()
+    for key, s in stages(manifest):
+        text = (pack / s["targets"]["hlsl"]["path"]).read_text()
+        for r in s["resources"]:
+            h = r["targets"]["hlsl"]
+            declared = re.search(rf"\b{re.escape(r['name'])}\b", text)
+            if not declared:
+                continue
+            assert h, (key, r["name"], "empty hlsl entry for a declared resource")
+            seen.add(r["kind"])
+            if r["kind"] == "sampler":
+                assert re.search(rf"SamplerState\s+{re.escape(r['name'])}\s*=\s*{h['heap']}"
+                                 rf"\[{h['index_array']}\[{h['index']}\]\]", text), (key, r["name"], h)
+                assert re.search(rf"{h['heap']}\[\d+\]\s*:\s*register\({h['heap_register']},\s*space{h['heap_space']}\)",
+                                 text), (key, h)
+            else:
+                space = f", space{h['space']}" if h["space"] else ""
+                assert re.search(rf"\b{re.escape(h['name'])}\s*:\s*register\({h['register']}(?:{space})?\)", text), (key, r["name"], h)
+    assert {"sampler", "texture", "uniform_buffer"} <= seen
+
+
+
 def test_manifest_matches_its_schema(built_pack):
     import jsonschema
     schema = json.loads((ROOT / "docs" / "schemas" / "manifest.schema.json").read_text())

@@ -92,9 +92,22 @@ def _resource_targets(r: dict, res: StageResult, target_names: list[str]) -> dic
 
 
 def hlsl_binding(r: dict, b: dict) -> dict:
+    """A resource as the shipped HLSL declares it: textures and buffers at their own register
+    and space; a sampler through naga's sampler heap (`SamplerState nagaSamplerHeap[]`, indexed
+    by the group's `StructuredBuffer<uint>` index array at `index`), as the stage's
+    `bindings.samplers` entry records it, with the heap's register and space added."""
+    sb = (r["set"], r["binding"])
     for e in b.get("resources", []):
-        if (e.get("set"), e.get("binding")) == (r["set"], r["binding"]):
+        if (e.get("set"), e.get("binding")) == sb:
             return {k: v for k, v in e.items() if k not in ("set", "binding")}
+    for e in b.get("samplers", []):
+        if (e.get("set"), e.get("binding")) == sb:
+            heap = b.get("comparison_sampler_heap" if e.get("comparison") else "sampler_heap") or {}
+            out = {"name": e["name"], "kind": "sampler", "heap": e["heap"], "index_array": e["index_array"],
+                   "index": e["index"]}
+            if heap:
+                out.update(heap_register=heap.get("register"), heap_space=heap.get("space"))
+            return out
     return {}
 
 
@@ -181,9 +194,7 @@ def combined_sampler_entries(res: StageResult, target_names: list[str], resource
                 targets[t] = dict(spirv, kind="combined_image_sampler")
             elif tex is None or t not in tex.get("targets", {}):
                 continue
-            elif t == "wgsl":
-                targets[t] = {"texture": tex["targets"][t], "sampler": (smp or {}).get("targets", {}).get(t)}
-            elif t == "hlsl":
+            elif t in ("wgsl", "hlsl"):
                 targets[t] = {"texture": tex["targets"][t], "sampler": (smp or {}).get("targets", {}).get(t)}
             else:
                 targets[t] = tex["targets"][t]
