@@ -1,0 +1,119 @@
+"""examples/threejs: the three.js page renders planar-mirror like the reference runtime.
+
+One headless Chromium (Debian's `chromium`, driven by Playwright with the system browser as its
+executable; WebGL 2 is ANGLE on SwiftShader there) opens examples/threejs/index.html from a fake
+http origin whose requests are answered from the repository (ES modules need an http origin).
+The page draws each frame with three.js (its own PerspectiveCamera, Object3D and Matrix4 maths)
+and the shipped GLSL ES 3.00 text bound from targets/manifest.json; each frame's picture is
+compared with a fresh `toonflect render --runtime vulkan-spirv` of the same scene.
+
+Threshold: not bit-exact (SwiftShader is another rasteriser than lavapipe); THRESHOLD below says
+what was measured and why.
+Also checked: the committed export (planar-mirror.json) is what export_scene.py writes from the
+canonical scene now; the picture is not blank and changes when a param does (so the comparison can
+fail); there are no console errors or warnings, page errors or failed requests.
+
+Skipped, with the reason, only when chromium or examples/threejs/node_modules is missing
+(scripts/setup.sh installs both)."""
+from __future__ import annotations
+
+import base64
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, toonflect
+
+sys.path[:0] = [str(ROOT / "harness")]
+from toonflect_harness import compare  # noqa: E402
+
+EXAMPLE = ROOT / "examples" / "threejs"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+pytestmark = [
+    pytest.mark.skipif(CHROMIUM is None, reason="no chromium on PATH (scripts/setup.sh installs Debian's chromium)"),
+    pytest.mark.skipif(not (EXAMPLE / "node_modules" / "three").is_dir(),
+                       reason="examples/threejs/node_modules is not installed (scripts/setup.sh runs npm ci there)"),
+]
+
+ORIGIN = "http://toonflect.local"
+TYPES = {".html": "text/html", ".js": "text/javascript", ".json": "application/json", ".glsl": "text/plain"}
+# SwiftShader (Chromium's WebGL 2 here) against lavapipe (the reference): measured on this machine,
+# frames 0, 1, 2 differ in 20, 37 and 32 of 76800 pixels (frac_over 0.026 %, 0.048 %, 0.042 %;
+# flip_mean up to 0.0014, flip_p99 up to 0.030), all on silhouettes, outline borders and streak
+# edges. The uniform bytes equal the planner's (three.js's matrices, up to the y sign and 1e-16 for
+# the cosine of 90 degrees), and flipping three's y to the pack's convention changes no pixel: the
+# difference is SwiftShader's rasteriser and interpolation at edges, not the example. So the bound
+# is about twice the measured one, and every differing pixel must take a colour the other image has
+# within one pixel of it (an edge moved by at most a pixel; see examples/threejs/README.md).
+THRESHOLD = {"pixel_threshold": 2, "max_abs": 255, "frac_over": 0.001, "flip_mean": 0.003, "flip_p99": 0.06}
+EDGE_RADIUS = 1
+# Chromium's note on every readPixels (the test's readback), not a problem of the page
+BENIGN = "GPU stall due to ReadPixels"
+
+PIXELS = """(frame) => { toonflect.draw(frame); const p = toonflect.pixels(); let s = '';
+  for (let i = 0; i < p.length; i += 0x8000) s += String.fromCharCode.apply(null, p.subarray(i, i + 0x8000));
+  return btoa(s); }"""
+GPU = """() => { const gl = document.createElement('canvas').getContext('webgl2');
+  const e = gl.getExtension('WEBGL_debug_renderer_info');
+  return e ? gl.getParameter(e.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER); }"""
+
+
+def test_export_is_current():
+    p = subprocess.run([sys.executable, str(EXAMPLE / "export_scene.py"), "--check"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+
+
+def _serve(route):
+    rel = route.request.url[len(ORIGIN) + 1:].split("?")[0]
+    path = (ROOT / rel).resolve()
+    if ROOT not in path.parents or not path.is_file():
+        return route.fulfill(status=404, body="not found")
+    return route.fulfill(path=str(path), content_type=TYPES.get(path.suffix, "application/octet-stream"))
+
+
+def _unexplained(a: np.ndarray, b: np.ndarray, r: int = EDGE_RADIUS) -> list[tuple[int, int]]:
+    """Pixels where a and b differ and b's colour is nowhere within r pixels of that place in a."""
+    h, w = a.shape[:2]
+    ys, xs = np.nonzero((a[..., :3] != b[..., :3]).any(-1))
+    return [(int(y), int(x)) for y, x in zip(ys, xs)
+            if not (a[max(0, y - r):y + r + 1, max(0, x - r):x + r + 1, :3] == b[y, x, :3]).all(-1).any()]
+
+
+def test_threejs_matches_reference(tmp_path):
+    toonflect("render", "--scene", "planar-mirror", "--runtime", "vulkan-spirv", "--out", tmp_path, check=0)
+    refs = [compare.read_png(f) for f in sorted((tmp_path / "planar-mirror" / "vulkan-spirv").glob("*.png"))]
+    assert len(refs) == 3
+    from playwright.sync_api import sync_playwright
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        try:
+            page = browser.new_page()
+            msgs: list[str] = []
+            page.on("console", lambda m: msgs.append(f"console {m.type}: {m.text}")
+                    if m.type in ("error", "warning") and BENIGN not in m.text else None)
+            page.on("pageerror", lambda e: msgs.append(f"page error: {e}"))
+            page.on("requestfailed", lambda r: msgs.append(f"request failed: {r.url}"))
+            page.route(ORIGIN + "/**", _serve)
+            page.goto(f"{ORIGIN}/examples/threejs/index.html")
+            page.wait_for_function("() => window.toonflect || null", timeout=60_000)
+            gpu = page.evaluate(GPU)
+            shot = lambda frame: np.frombuffer(base64.b64decode(page.evaluate(PIXELS, frame)), np.uint8).reshape(240, 320, 4)
+            got = [shot(i) for i in range(len(refs))]
+            for i, (ref, img) in enumerate(zip(refs, got)):
+                c = compare.compare(ref, img)
+                print(f"frame {i} on {gpu}: {c.metrics()}")
+                assert not c.failures(THRESHOLD), (i, gpu, c.failures(THRESHOLD))
+                assert not _unexplained(ref, img) and not _unexplained(img, ref), (i, _unexplained(ref, img)[:10])
+            # the comparison can fail: the picture is not blank, the streaks move between frames,
+            # and one param (the ball's outline width) changes it beyond the threshold
+            assert len(np.unique(got[0].reshape(-1, 4), axis=0)) >= 6, "frame 0 is nearly blank (toon: few colours, but not one)"
+            assert compare.compare(got[0], got[2]).frac_over > 0.01, "frames 0 and 2 are nearly the same picture"
+            page.evaluate("() => { toonflect.scene.objects.find(o => o.name === 'ball').params.outline_width = 0; }")
+            assert compare.compare(refs[0], shot(0)).failures(THRESHOLD), "the ball's outline width changes nothing"
+            assert not msgs, msgs
+        finally:
+            browser.close()
