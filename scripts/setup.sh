@@ -8,6 +8,7 @@
 #   2. toolchain/native (Rust: glslang + SPIRV-Tools + the pinned naga crate), cargo --locked
 #   3. .venv with the toonflect package (editable) and its pinned Python dependencies
 #   4. harness/dawn node modules (npm ci, pinned by package-lock.json)
+#   5. examples/threejs node modules (npm ci: three, pinned by package-lock.json)
 # Each step is skipped when its result is already up to date, so a second run takes about a
 # second and prints nothing. Needs root or sudo for step 1 only. A failed step exits non-zero
 # with one line naming what failed; `make fresh-check` (scripts/fresh_check.sh) proves the
@@ -85,6 +86,18 @@ if [ -f harness/dawn/package-lock.json ]; then
       npm ci --prefix harness/dawn --silent --no-audit --no-fund >/dev/null
     else
       say "npm not found: the dawn-wgsl runtime will be unavailable"
+    fi
+  fi
+fi
+
+# --- 5. three.js (npm three) for examples/threejs and its test ----------------------------------
+if [ -f examples/threejs/package-lock.json ]; then
+  if [ ! -d examples/threejs/node_modules/three ] || [ examples/threejs/package-lock.json -nt examples/threejs/node_modules/.package-lock.json ]; then
+    if command -v npm >/dev/null; then
+      say "installing examples/threejs node modules (npm ci)"
+      npm ci --prefix examples/threejs --silent --no-audit --no-fund >/dev/null
+    else
+      say "npm not found: the three.js example cannot be installed"
     fi
   fi
 fi
