@@ -196,3 +196,19 @@ def profile_cumulative(args: list, env: dict, phases, tmp: Path) -> list[tuple[s
     stats = pstats.Stats(str(prof)).stats
     return [(label, sum(v[3] for (f, _, n), v in stats.items() if n == name and (f == suffix or f.endswith(suffix))))
             for label, suffix, name in phases]
+
+
+def timed_run_cpu(cmd: list, env: dict | None = None, cwd: Path = ROOT) -> tuple[float, float]:
+    """(wall seconds, CPU seconds) of running `cmd` to completion: the CPU time (user +
+    system) of the process and of every process it started and waited for (getrusage of
+    the children). A failure ends the bench with its output."""
+    import resource
+    import time
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    p = subprocess.run([str(c) for c in cmd], cwd=cwd, env=env, capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        raise SystemExit(f"failed ({p.returncode}): {shlex.join(str(c) for c in cmd)}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
+    return dt, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)

@@ -146,9 +146,13 @@ def _pack_files(comp, target_names, selection, report, variant_filter, shaders_d
 
 def build(out: Path, target_names: list[str], selection=None, jobs=None, variant_filter=None,
           shaders_dir: Path = SHADERS, include_dir: Path = INCLUDE) -> Report:
+    from . import native
+    native.mark("build started")
     report = Report()
     files = pack_files(target_names, selection, jobs, report, variant_filter, shaders_dir, include_dir)
+    native.mark("manifest made")
     _write_tree(Path(out), files, target_names, report)
+    native.mark("pack written")
     return report
 
 

@@ -30,25 +30,7 @@ from .preprocess import Flattened, flatten
 NATIVE_STAGE = {"vertex": "vert", "fragment": "frag", "compute": "comp"}
 TRANSLATED = ["wgsl", "hlsl", "glsl300es", "glsl310es"]
 
-# glslang builds its built-in symbol tables once per process and language: GLSL 450 about
-# 110 ms, GLSL ES 3.10 about 65 ms, HLSL about 35 ms, GLSL ES 3.00 about 10 ms (measured,
-# docs/toolchain.md). With two workers the work is split so that each language's tables are
-# built in one process only: worker 0 compiles GLSL and checks WGSL and ES 3.00, worker 1
-# checks HLSL and ES 3.10, and builds its tables while worker 0 compiles. (More workers
-# share the phases freely; the two first ones are warmed the same way.)
-SPLIT = {0: ["wgsl", "glsl300es"], 1: ["hlsl", "glsl310es"]}
-_V = "void main() { gl_Position = vec4(0.0); }"
-_F = "layout(location = 0) out vec4 o; void main() { o = vec4(1.0); }"
-WARMUP = {
-    "glsl": [{"op": "glsl_to_spirv", "source": f"#version 450\n{_V}\n", "stage": "vert", "name": "warmup", "target_env": "vulkan1.1"},
-             {"op": "glsl_to_spirv", "source": f"#version 450\n{_F}\n", "stage": "frag", "name": "warmup", "target_env": "vulkan1.1"}],
-    "glsl300es": [{"op": "glsl_es_check", "source": f"#version 300 es\nprecision highp float;\n{s}\n", "stage": st}
-                  for s, st in ((_V, "vert"), (_F, "frag"))],
-    "glsl310es": [{"op": "glsl_es_check", "source": f"#version 310 es\nprecision highp float;\n{s}\n", "stage": st}
-                  for s, st in ((_V, "vert"), (_F, "frag"))],
-    "hlsl": [{"op": "hlsl_to_spirv", "source": "float4 main() : SV_Position { return 0; }\n", "stage": "vert", "entry": "main", "invert_y": False},
-             {"op": "hlsl_to_spirv", "source": "float4 main() : SV_Target0 { return 1; }\n", "stage": "frag", "entry": "main", "invert_y": False}],
-}
+from .warmup import SPLIT, plan as warm_plan  # noqa: E402  (the split of the work: warmup.py)
 
 
 @dataclass
@@ -110,23 +92,22 @@ class Compiler:
             raise UsageError(str(e)) from None
         self.tint = shutil.which("tint")
         self.tint_validated = 0
+        self._tint_on = False
+        self._tint_pool = None
+        self._tint_jobs: dict[int, object] = {}
         self.compiled = 0            # native glsl_to_spirv requests actually run
         self.translated = 0          # native naga_translate requests actually run
 
     def pool(self):
         if self._pool is None:
-            self._pool = self._native.NativePool(self.jobs)
+            # the workers a cold build started at its entry (entry.py), else new ones
+            self._pool = self._native.take_prestarted(self.jobs) or self._native.NativePool(self.jobs)
         return self._pool
 
     def warm(self, targets: list[str]) -> None:
         """Start the workers and build glslang's tables for what each will do (see SPLIT)."""
         pool = self.pool()
-        if pool.workers == 1:
-            plan = [WARMUP["glsl"] + [r for t in targets if t in WARMUP for r in WARMUP[t]]]
-        else:
-            plan = [WARMUP["glsl"] + [r for t in SPLIT[0] if t in targets for r in WARMUP.get(t, [])],
-                    [r for t in SPLIT[1] if t in targets for r in WARMUP.get(t, [])]]
-        pool.warm(plan)
+        pool.warm(warm_plan(pool.workers, targets))
 
     def close(self):
         if self._pool is not None:
@@ -152,7 +133,9 @@ class Compiler:
                 results.append(r)
                 continue
             results.append(StageResult(u, flat, "sha256:" + hashlib.sha256(flat.text.encode()).hexdigest()))
+        self._native.mark("sources flattened")
         translated = [t for t in targets if t in TRANSLATED]
+        self._tint_on = "wgsl" in targets and bool(self.tint)
         todo = self._spirv_todo(results)
         if todo:
             self.warm(targets)
@@ -161,8 +144,10 @@ class Compiler:
         else:
             self._phased(results, todo, translated)
         self._finish(results, translated)
+        self._native.mark("compiled and translated")
         if "wgsl" in targets and self.tint:
             self._tint([r for r in results if r.spirv is not None])
+            self._native.mark("tint verdicts")
         return results
 
     # -- the two schedules --------------------------------------------------------------------
@@ -184,20 +169,35 @@ class Compiler:
 
     def _streamed(self, results, todo, targets) -> None:
         """Two workers, each with the glslang tables of its share only (SPLIT): worker 0
-        compiles every stage's GLSL and hands each SPIR-V on as it is made; worker 1
-        translates its share (HLSL, ES 3.10) of each as it arrives; then worker 0 translates
-        its own share (WGSL, ES 3.00) of all. No phase waits for the other's last stage."""
+        compiles every stage's GLSL and hands each SPIR-V on as it is made; then it
+        translates its share (WGSL, ES 3.00) of each stage while worker 1 translates the
+        other share (HLSL, ES 3.10) of each as it arrives. Each worker has its own feeding
+        thread; this thread plans every translation (cache look-ups), accepts every answer
+        (cache writes) and starts tint on each WGSL as it comes (so tint runs while worker 1
+        is still busy). No worker waits for the other's last stage."""
         import queue
         pool = self.pool()
-        handoff: queue.Queue = queue.Queue()
+        events: queue.Queue = queue.Queue()    # ("spirv", r) | ("answer", r, part, keys, resp) | ("end", n)
+        shares = {0: queue.Queue(), 1: queue.Queue()}
         done = object()
         failures: list[BaseException] = []
         waiting: dict[str, list[StageResult]] = {}
         for r in results:                       # stages whose SPIR-V is cached go first
             if self._load_spirv([r]):
-                handoff.put(r)
+                events.put(("spirv", r))
             elif not r.errors:
                 waiting.setdefault(self._spirv_key(r), []).append(r)
+
+        def translate(w: int) -> None:
+            while (item := shares[w].get()) is not done:
+                r, part, keys = item
+                resp = None                     # None: not answered (a failure, reported below)
+                if not failures:
+                    try:
+                        resp = pool.call_on(w, self._translate_request(r, part))
+                    except BaseException as e:  # noqa: BLE001 - re-raised below
+                        failures.append(e)
+                events.put(("answer", r, part, keys, resp))
 
         def worker0():
             try:
@@ -206,35 +206,52 @@ class Compiler:
                     self._accept_spirv_batch([(k, r)], [resp], lambda req: pool.call_on(0, req))
                     for same in waiting.get(k, []):
                         if self._load_spirv([same]):
-                            handoff.put(same)
+                            events.put(("spirv", same))
             except BaseException as e:  # noqa: BLE001 - re-raised below
                 failures.append(e)
             finally:
-                handoff.put(done)
+                events.put(("end", None))
+            translate(0)
 
-        t = threading.Thread(target=worker0, daemon=True)
-        t.start()
-        plans = {}
-        while (r := handoff.get()) is not done:
-            missing, keys = self._translate_plan(r, targets)
-            plans[id(r)] = (missing, keys)
-            part = [x for x in missing if x in SPLIT[1]]
-            if part:
-                self._accept_translation(r, part, keys, self._call(1, self._translate_request(r, part)))
-        t.join()
+        threads = [threading.Thread(target=worker0, daemon=True), threading.Thread(target=translate, args=(1,), daemon=True)]
+        for t in threads:
+            t.start()
+        pending, compiling, n = 0, True, 0
+        try:
+            while compiling or pending:
+                ev = events.get()
+                if ev[0] == "end":
+                    compiling = False
+                    for q in shares.values():
+                        q.put(done)
+                elif ev[0] == "spirv":
+                    r = ev[1]
+                    missing, keys = self._translate_plan(r, targets)
+                    n += bool(missing) or r.reflection is None
+                    parts = ([x for x in missing if x not in SPLIT[1]], [x for x in missing if x in SPLIT[1]])
+                    for w, part in enumerate(parts):
+                        # worker 0 also asks for a reflection that no target brings
+                        if part or (w == 0 and not missing and r.reflection is None):
+                            shares[w].put((r, part, keys))
+                            pending += 1
+                    if not missing:
+                        self._tint_submit(r)
+                else:
+                    _, r, part, keys, resp = ev
+                    pending -= 1
+                    if resp is not None:
+                        self._accept_translation(r, part, keys, resp)
+                        if "wgsl" in part:
+                            self._tint_submit(r)
+        finally:
+            for q in shares.values():
+                q.put(done)
+            for t in threads:
+                t.join()
         if failures:
             if isinstance(failures[0], self._native.NativeError):
                 raise CompileError(f"toonflect-native failed: {failures[0]}") from None
             raise failures[0]
-        n = 0
-        for r in results:
-            if r.spirv is None or id(r) not in plans:
-                continue
-            missing, keys = plans[id(r)]
-            part = [x for x in missing if x not in SPLIT[1]]
-            if part or r.reflection is None:
-                self._accept_translation(r, part, keys, self._call(0, self._translate_request(r, part)))
-            n += bool(missing) or r.reflection is None
         self.translated += n
 
     def _call(self, worker: int, req: dict) -> dict:
@@ -387,33 +404,54 @@ class Compiler:
                 else:
                     r.target_errors[t] = target_failure_message(t, out.get("log") or "")
 
+    def _tint_submit(self, r: StageResult) -> None:
+        """Start tint (when installed and WGSL is built) on the stage's WGSL now, in the
+        background; _tint collects the verdicts."""
+        if not self._tint_on or id(r) in self._tint_jobs:
+            return
+        out = r.outputs.get("wgsl") or {}
+        if not out.get("ok"):
+            return
+        if self._tint_pool is None:
+            # one tint at a time while the native workers run: it fills the first worker's idle
+            # time instead of taking the second's core (measured: bench/bench_build.py)
+            self._tint_pool = ThreadPoolExecutor(max_workers=1)
+        self._tint_jobs[id(r)] = self._tint_pool.submit(self._tint_check, out["text"])
+
+    def _tint_check(self, text: str):
+        k = key_of({"op": "tint", "wgsl": hashlib.sha256(text.encode()).hexdigest(),
+                    "tint": _file_sha(self.tint)})
+        if self.cache.get(k) is not None:
+            return None
+        with tempfile.TemporaryDirectory(prefix="toonflect-tint-") as d:
+            src = Path(d) / "stage.wgsl"
+            src.write_text(text)
+            p = subprocess.run([self.tint, "--format", "wgsl", "-o", "/dev/null", str(src)],
+                               capture_output=True)
+        if p.returncode == 0:
+            self.cache.put(k, {"ok": True})
+            return None
+        return (p.stderr or p.stdout).decode(errors="replace").strip()
+
     def _tint(self, results: list[StageResult]) -> None:
-        """Optional second WGSL validator (Chrome's tint), when a tint binary is installed."""
-        jobs = [(r, r.outputs["wgsl"]["text"]) for r in results
-                if r.outputs.get("wgsl", {}).get("ok")]
-
-        def check(item):
-            r, text = item
-            k = key_of({"op": "tint", "wgsl": hashlib.sha256(text.encode()).hexdigest(),
-                        "tint": _file_sha(self.tint)})
-            if self.cache.get(k) is not None:
-                return r, None
-            with tempfile.TemporaryDirectory(prefix="toonflect-tint-") as d:
-                src = Path(d) / "stage.wgsl"
-                src.write_text(text)
-                p = subprocess.run([self.tint, "--format", "wgsl", "-o", "/dev/null", str(src)],
-                                   capture_output=True)
-            if p.returncode == 0:
-                self.cache.put(k, {"ok": True})
-                return r, None
-            return r, (p.stderr or p.stdout).decode(errors="replace").strip()
-
+        """Optional second WGSL validator (Chrome's tint), when a tint binary is installed:
+        the stages not yet started are started (all cores), then every verdict is taken in
+        the order of `results`."""
+        jobs = [r for r in results if r.outputs.get("wgsl", {}).get("ok")]
+        rest = [r for r in jobs if id(r) not in self._tint_jobs]
         with ThreadPoolExecutor(max_workers=self.jobs or None) as ex:
-            for r, err in ex.map(check, jobs):
+            for r in rest:
+                self._tint_jobs[id(r)] = ex.submit(self._tint_check, r.outputs["wgsl"]["text"])
+            for r in jobs:
+                err = self._tint_jobs[id(r)].result()
                 if err is None:
                     self.tint_validated += 1
                 else:
                     r.target_errors["wgsl"] = f"tint rejected naga's WGSL: {err}"
+        if self._tint_pool is not None:
+            self._tint_pool.shutdown()
+            self._tint_pool = None
+        self._tint_jobs = {}
 
 
 _sha_cache: dict[str, str] = {}

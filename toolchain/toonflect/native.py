@@ -28,6 +28,58 @@ _DEFAULT_BINARY = _ROOT / "toolchain" / "native" / "target" / "release" / "toonf
 DEFAULT_TIMEOUT_S = 300.0
 
 
+# TOONFLECT_TIMINGS=FILE: every request asks the server for its timings ("timing": true);
+# each answer's server times and its send / receive times (time.perf_counter(), the clock
+# other processes on this machine share) are recorded, with the marks the build adds
+# (`mark`), and written to FILE as JSON when the process exits (bench/bench_build.py's
+# phase table). The outputs are the same.
+TIMINGS_FILE = os.environ.get("TOONFLECT_TIMINGS") or None
+_records: list[dict] = []
+_marks: list[tuple[str, float]] = []
+
+
+def mark(name: str) -> None:
+    """Note that the build reached `name` now (only when TOONFLECT_TIMINGS is set)."""
+    if TIMINGS_FILE:
+        import time
+        _marks.append((name, time.perf_counter()))
+
+
+def _record(worker: int, req: dict, resp: dict, sent: float, received: float, started: float | None) -> None:
+    rec = {"worker": worker, "op": req.get("op"), "targets": req.get("targets"), "sent": sent, "received": received,
+           "started": started, "time_ms": resp.get("time_ms"), "timings_ms": resp.get("timings_ms")}
+    if req.get("op") == "batch":
+        rec["inner"] = [{"op": q.get("op"), "source": q.get("source", "")[:20], "time_ms": a.get("time_ms")}
+                        for q, a in zip(req.get("requests", []), resp.get("responses", []))]
+    _records.append(rec)
+
+
+def _write_timings() -> None:
+    try:
+        Path(TIMINGS_FILE).write_text(json.dumps({"records": _records, "marks": _marks}))
+    except OSError:
+        pass
+
+
+if TIMINGS_FILE:
+    import atexit
+    atexit.register(_write_timings)
+
+
+def _timed(req: dict) -> dict:
+    if not TIMINGS_FILE:
+        return req
+    req = dict(req, timing=True)
+    if req.get("op") == "batch":
+        req["requests"] = [dict(q, timing=True) for q in req.get("requests", [])]
+    return req
+
+
+def _now() -> float:
+    import time
+    return time.perf_counter()
+
+
 class NativeError(Exception):
     """The native binary is missing, crashed, hung, or broke the protocol."""
 
@@ -95,9 +147,13 @@ class _Worker:
         self._stderr = None
         self._buf = b""
         self._primed: dict | None = None     # a request sent ahead whose answer is unread
+        self._started: float | None = None    # when the process was started (TOONFLECT_TIMINGS)
+        self._sent = 0.0
+        self._primed_sent = 0.0
 
     def _start(self) -> None:
         path = _checked_binary()
+        self._started = _now() if TIMINGS_FILE else None
         self._stderr = tempfile.TemporaryFile()
         try:
             self.proc = subprocess.Popen(
@@ -168,6 +224,8 @@ class _Worker:
             self._start()
         assert self.proc is not None and self.proc.stdin is not None
         data = (json.dumps(req, separators=(",", ":")) + "\n").encode("utf-8")
+        if TIMINGS_FILE:
+            self._sent = _now()
         try:
             self.proc.stdin.write(data)
             self.proc.stdin.flush()
@@ -178,14 +236,24 @@ class _Worker:
         """Start the process and send `req` without waiting: its answer is read (and
         dropped) before the next call's. Used to warm glslang's built-in tables while the
         caller is still preparing its requests."""
+        req = _timed(req)
         self._send(req)
         self._primed = req
+        self._primed_sent = self._sent
 
     def call(self, req: dict) -> dict:
         if self._primed is not None and self.proc is not None:
             primed, self._primed = self._primed, None
-            self._read_line(primed)
+            line = self._read_line(primed)
+            if TIMINGS_FILE:
+                try:
+                    _record(self.index, primed, json.loads(line), self._primed_sent, _now(), self._started)
+                except ValueError:
+                    pass
+        asked = req.get("timing") is True
+        req = _timed(req)
         self._send(req)
+        sent = self._sent
         line = self._read_line(req)
         try:
             resp = json.loads(line)
@@ -193,6 +261,11 @@ class _Worker:
             raise self._died(req, f"broke the protocol (not JSON: {line[:200]!r})") from None
         if not isinstance(resp, dict) or resp.get("id") != req.get("id"):
             raise self._died(req, f"broke the protocol (answered id {resp.get('id') if isinstance(resp, dict) else None!r})")
+        if TIMINGS_FILE:
+            _record(self.index, req, resp, sent, _now(), self._started)
+            if not asked:
+                resp.pop("time_ms", None)
+                resp.pop("timings_ms", None)
         return resp
 
     def close(self) -> None:
@@ -340,6 +413,30 @@ class NativePool:
                 self.close()
         except Exception:
             pass
+
+
+_PRESTARTED: NativePool | None = None
+
+
+def prestart(workers: int | None, per_worker: list[list[dict]]) -> None:
+    """Start a pool now and warm it (`NativePool.warm`), for `take_prestarted` to hand to
+    the build later: glslang's table set-up then overlaps Python's imports."""
+    global _PRESTARTED
+    if _PRESTARTED is None:
+        pool = NativePool(workers)
+        pool.warm(per_worker)
+        _PRESTARTED = pool
+
+
+def take_prestarted(workers: int | None) -> NativePool | None:
+    """The prestarted pool when it has `workers` workers (default os.cpu_count()), once;
+    a pool of another size is closed."""
+    global _PRESTARTED
+    pool, _PRESTARTED = _PRESTARTED, None
+    if pool is not None and pool.workers != (workers if workers is not None else (os.cpu_count() or 1)):
+        pool.close()
+        pool = None
+    return pool
 
 
 def _identity(path: str) -> dict:

@@ -202,8 +202,11 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
             continue;
         }
         let t0 = std::time::Instant::now();
+        translate::take_validate_ms();
         let r = translate::translate_target(&parsed, stage, t);
         timings.insert(t.to_string(), json!(ms(t0)));
+        let v = translate::take_validate_ms();
+        timings.insert(format!("{t}_validate"), json!((v * 1e3).round() / 1e3));
         let t_ok = r["ok"].as_bool().unwrap_or(false);
         let unsupported = !r["unsupported"].is_null();
         if !t_ok && !unsupported {

@@ -13,6 +13,25 @@ use crate::hlsl_fix;
 use crate::panics::guard;
 use crate::spirv_info::{self, SpirvInfo};
 
+thread_local! {
+    /// Milliseconds spent validating the current target's output (the validator's part of a
+    /// target's time; `naga_translate` reports it as `<target>_validate` when asked to time).
+    static VALIDATE_MS: std::cell::Cell<f64> = std::cell::Cell::new(0.0);
+}
+
+/// Run `f`, adding its time to the current target's validation time.
+fn validating<T>(f: impl FnOnce() -> T) -> T {
+    let t0 = std::time::Instant::now();
+    let r = f();
+    VALIDATE_MS.with(|v| v.set(v.get() + t0.elapsed().as_secs_f64() * 1e3));
+    r
+}
+
+/// The validation time gathered since the last call (and reset it).
+pub fn take_validate_ms() -> f64 {
+    VALIDATE_MS.with(|v| v.replace(0.0))
+}
+
 pub fn error_chain(e: &dyn std::error::Error) -> String {
     let mut s = e.to_string();
     let mut src = e.source();
@@ -269,7 +288,7 @@ pub fn to_wgsl(p: &Parsed) -> Value {
         }
     };
     let mut log = String::new();
-    let ok = match naga::front::wgsl::parse_str(&text) {
+    let ok = validating(|| match naga::front::wgsl::parse_str(&text) {
         Err(e) => {
             log.push_str(&format!("WGSL re-parse failed:\n{}", e.emit_to_string(&text)));
             false
@@ -294,7 +313,7 @@ pub fn to_wgsl(p: &Parsed) -> Value {
                 }
             }
         },
-    };
+    });
     target_result(ok, None, text, log, if ok { &["naga"] } else { &[] }, wgsl_bindings(&p.module))
 }
 
@@ -536,7 +555,7 @@ pub fn to_hlsl(p: &Parsed, stage: Stage) -> Value {
         None => return failure("naga hlsl-out wrote no entry point".into()),
     };
     let formats = storage_formats(&p.module);
-    let c = hlsl_compile(&text, stage, &entry, true, &formats, "naga.hlsl");
+    let c = validating(|| hlsl_compile(&text, stage, &entry, true, &formats, "naga.hlsl"));
     if !c.ok && c.log.contains("sampler binding arrays") {
         let reason = "hlsl: arrays of samplers: naga 30 indexes its sampler heap through a buffer, which the glslang HLSL validator cannot compile (not validated, not shipped)".to_string();
         return target_result(false, Some(reason.clone()), String::new(), reason, &[], Value::Null);
@@ -804,7 +823,7 @@ pub fn to_glsl_es(p: &Parsed, stage: Stage, version: u16) -> Value {
         "attributes": attributes,
         "varyings": varyings,
     });
-    let c = ffi::compile(stage, &text, &format!("naga.{version}es.{}", stage.as_str()), "", 0);
+    let c = validating(|| ffi::compile(stage, &text, &format!("naga.{version}es.{}", stage.as_str()), "", 0));
     target_result(c.ok, None, text, c.log, if c.ok { &["glslang-es"] } else { &[] }, bindings)
 }
 
