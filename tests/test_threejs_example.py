@@ -8,10 +8,11 @@ and the shipped GLSL ES 3.00 text bound from targets/manifest.json; each frame's
 compared with a fresh `toonflect render --runtime vulkan-spirv` of the same scene.
 
 Threshold: not bit-exact (SwiftShader is another rasteriser than lavapipe); THRESHOLD below says
-what was measured and why.
-Also checked: the committed export (planar-mirror.json) is what export_scene.py writes from the
-canonical scene now; the picture is not blank and changes when a param does (so the comparison can
-fail); there are no console errors or warnings, page errors or failed requests.
+what was measured and why. Also checked: the committed export (planar-mirror.json) is what
+export_scene.py writes from the canonical scene now; the picture is not blank and changes when a
+param does (so the comparison can fail); a surface just beyond the near plane is drawn (the depth
+range bridge, which the scene itself never tests); there are no console errors or warnings, page
+errors or failed requests.
 
 Skipped, with the reason, only when chromium or examples/threejs/node_modules is missing
 (scripts/setup.sh installs both)."""
@@ -114,6 +115,13 @@ def test_threejs_matches_reference(tmp_path):
             assert compare.compare(got[0], got[2]).frac_over > 0.01, "frames 0 and 2 are nearly the same picture"
             page.evaluate("() => { toonflect.scene.objects.find(o => o.name === 'ball').params.outline_width = 0; }")
             assert compare.compare(refs[0], shot(0)).failures(THRESHOLD), "the ball's outline width changes nothing"
+            # depth: the ball's nearest point at 1.5 x near, straight ahead (N.L 0.54: the lit band). Had
+            # three's -1..1 projection gone into the blocks unchanged (no DEPTH_0_1), naga's z * 2 - w
+            # would clip everything nearer than about 2 x near, and the ball would not be there.
+            page.evaluate("""() => { toonflect.scene.camera.poses[0] =
+              { position: [-0.9, 0.6, 0.6 + 0.6 + 0.45], target: [-0.9, 0.6, 0.6], up: [0, 1, 0] }; }""")
+            near = shot(0)[120, 160, :3]
+            assert near.tolist() == [242, 89, 64], f"a surface at 1.5 x near is not drawn: the centre is {near.tolist()}"
             assert not msgs, msgs
         finally:
             browser.close()
