@@ -134,3 +134,24 @@ def register(cli):
         if bless:
             click.echo("goldens written under tests/golden/")
         sys.exit(0 if ok else 1)
+
+    @cli.command()
+    @click.option("--scene", "scenes", multiple=True, metavar="NAME|PATH", help="Scene (default: all canonical scenes).")
+    @click.option("--out", type=click.Path(path_type=Path, file_okay=False), default=None,
+                  help="Gallery folder (default: build/gallery).")
+    @click.option("--pack", type=click.Path(path_type=Path, file_okay=False), default=None, metavar="DIR",
+                  help="Compiled pack (default: targets/).")
+    @click.option("--build-only", is_flag=True, help="Write the folder (for hosting) and do not serve it.")
+    @click.option("--port", type=click.IntRange(0, 65535), default=8765, show_default=True,
+                  help="Port on 127.0.0.1 (0: any free one).")
+    @_scene_errors
+    def gallery(scenes, out, pack, build_only, port):
+        """Build the live gallery (every scene rendered in the browser, with controls) and serve it."""
+        from toonflect.paths import BUILD
+        from .gallery import build, serve
+        out = out or BUILD / "gallery"
+        index = build(out, list(_scenes(scenes)), pack=pack, log=lambda m: click.echo(m, err=True))
+        click.echo(f"gallery: {index}")
+        if not build_only:
+            serve(out, port, log=click.echo)
+
