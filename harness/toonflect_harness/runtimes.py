@@ -8,6 +8,8 @@
 | vulkan-hlsl      | hlsl       | the HLSL compiled to SPIR-V by glslang's HLSL front end, exec_vulkan |
 | gles-glsl300es   | glsl300es  | exec_gles: OpenGL ES 3.2 through EGL, the text as shipped         |
 | gles-glsl310es   | glsl310es  | exec_gles, as above                                               |
+| chromium-webgpu  | wgsl       | exec_chromium: headless Chromium's WebGPU (SwiftShader), Playwright |
+| chromium-webgl2  | glsl300es  | exec_chromium: headless Chromium's WebGL 2 (ANGLE on SwiftShader) |
 
 `prepare(runtime, script_dir, out_dir)` writes the FrameScript that runtime executes: the
 same resources and passes, with each shader module reduced to that runtime's entry, and
@@ -21,6 +23,7 @@ from __future__ import annotations
 import base64
 import hashlib
 import importlib
+import inspect
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,6 +38,10 @@ class Runtime:
     executor: str
     roundtrip: str | None = None            # native op that turns the target into SPIR-V
     kwargs: dict = field(default_factory=dict)
+    # renders every canonical frame bit-exactly like the reference (within the 5 pixels in a
+    # million of the GL-backed ones at other sizes); the browser runtimes on SwiftShader do not
+    # (thresholds.toml says how far): `EXACT` lists the others, for tests that demand it
+    bit_exact: bool = True
 
     def module(self):
         return importlib.import_module(f"toonflect_harness.{self.executor}")
@@ -44,7 +51,9 @@ class Runtime:
             mod = self.module()
         except Exception as e:  # a missing optional dependency is a reason, not a crash
             return False, f"cannot import {self.executor}: {e}"
-        return mod.available()
+        # the kwargs available() takes too (exec_chromium's api: one module, two runtimes)
+        params = inspect.signature(mod.available).parameters
+        return mod.available(**{k: v for k, v in self.kwargs.items() if k in params})
 
 
 RUNTIMES = {r.name: r for r in [
@@ -55,7 +64,10 @@ RUNTIMES = {r.name: r for r in [
     Runtime("vulkan-hlsl", "hlsl", "exec_vulkan", roundtrip="hlsl_to_spirv"),
     Runtime("gles-glsl300es", "glsl300es", "exec_gles", kwargs={"glsl": "glsl300es"}),
     Runtime("gles-glsl310es", "glsl310es", "exec_gles", kwargs={"glsl": "glsl310es"}),
+    Runtime("chromium-webgpu", "wgsl", "exec_chromium", kwargs={"api": "webgpu"}, bit_exact=False),
+    Runtime("chromium-webgl2", "glsl300es", "exec_chromium", kwargs={"api": "webgl2"}, bit_exact=False),
 ]}
+EXACT = [name for name, r in RUNTIMES.items() if r.bit_exact]
 
 
 def _native_stage(stage: str) -> str:

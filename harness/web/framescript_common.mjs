@@ -78,33 +78,39 @@ export async function loadScript(io, target) {
   }
   if (!script || script.version !== 1) fail(`frame.json: version ${script && script.version} (this executor reads 1)`);
   checkScript(script);
-  const blobs = new Map();
-  const want = async (rel, what) => {
-    if (rel && !blobs.has(rel)) blobs.set(rel, await read(io, 'bytes', rel, what));
-  };
-  for (const [name, d] of Object.entries(script.textures || {})) await want(d.data, `texture '${name}'`);
-  for (const [name, d] of Object.entries(script.buffers || {})) await want(d.data, `buffer '${name}'`);
+  // Every read is started at once (a page's fetches overlap); the first failure in script
+  // order is the one reported.
+  const wanted = new Map();   // path -> what names it first
+  const want = (rel, what) => { if (rel && !wanted.has(rel)) wanted.set(rel, what); };
+  for (const [name, d] of Object.entries(script.textures || {})) want(d.data, `texture '${name}'`);
+  for (const [name, d] of Object.entries(script.buffers || {})) want(d.data, `buffer '${name}'`);
   for (const [fi, fr] of (script.frames || []).entries()) {
-    for (const [name, rel] of Object.entries(fr.buffers || {})) await want(rel, `frame ${fi} buffer '${name}'`);
+    for (const [name, rel] of Object.entries(fr.buffers || {})) want(rel, `frame ${fi} buffer '${name}'`);
     for (const p of fr.passes || []) {
       for (const [di, d] of workItems(p).entries()) {
         const item = (p.kind ?? 'render') === 'compute' ? 'dispatch' : 'draw';
-        await want(d.push_constants, `frame ${fi} pass '${p.name}' ${item} ${di} push_constants`);
+        want(d.push_constants, `frame ${fi} pass '${p.name}' ${item} ${di} push_constants`);
       }
     }
   }
   const modules = script.shader_modules || {};
-  const texts = new Map();
+  const shaderKeys = [];
   for (const p of Object.values(script.pipelines || {})) {
     for (const st of ['vertex', 'fragment', 'compute']) {
       const key = p[st];
-      if (!key || texts.has(key)) continue;
+      if (!key || shaderKeys.includes(key)) continue;
       const entry = modules[key][target];
       if (!entry || !entry.path) fail(`shader module '${key}': no "${target}" entry`);
-      const bytes = await read(io, 'bytes', entry.path, `shader module '${key}'`);
-      texts.set(key, { entry, path: entry.path, code: new TextDecoder().decode(bytes) });
+      shaderKeys.push(key);
     }
   }
+  const settle = (promises) => Promise.all(promises.map((p) => p.then((v) => ({ v }), (e) => ({ e }))));
+  const got = await settle([...wanted].map(([rel, what]) => read(io, 'bytes', rel, what)));
+  const gotShaders = await settle(shaderKeys.map((key) => read(io, 'bytes', modules[key][target].path, `shader module '${key}'`)));
+  for (const r of [...got, ...gotShaders]) if (r.e) throw r.e;
+  const blobs = new Map([...wanted.keys()].map((rel, i) => [rel, got[i].v]));
+  const texts = new Map(shaderKeys.map((key, i) => [key, { entry: modules[key][target],
+    path: modules[key][target].path, code: new TextDecoder().decode(gotShaders[i].v) }]));
   return {
     script, W: script.width, H: script.height,
     blob: (rel) => blobs.get(rel),
