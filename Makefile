@@ -20,6 +20,7 @@ check: setup
 
 bench: setup
 	$(PY) bench/bench_build.py
+	$(PY) bench/bench_tools.py
 	$(PY) bench/bench_render.py
 	@$(PY) -c 'import matplotlib' 2>/dev/null || $(PY) -m pip install -q --disable-pip-version-check matplotlib==3.11.2
 	$(PY) bench/bench_reflect.py

@@ -170,8 +170,8 @@ class Compiler:
     def _streamed(self, results, todo, targets) -> None:
         """Two workers, each with the glslang tables of its share only (SPLIT): worker 0
         compiles every stage's GLSL and hands each SPIR-V on as it is made; then it
-        translates its share (WGSL, ES 3.00) of each stage while worker 1 translates the
-        other share (HLSL, ES 3.10) of each as it arrives. Each worker has its own feeding
+        translates its share (WGSL, ES 3.00, ES 3.10) of each stage while worker 1
+        translates the other (HLSL, the largest validation) of each as it arrives. Each worker has its own feeding
         thread; this thread plans every translation (cache look-ups), accepts every answer
         (cache writes) and starts tint on each WGSL as it comes (so tint runs while worker 1
         is still busy). No worker waits for the other's last stage."""

@@ -3,9 +3,10 @@ entry point imports it to start the workers of a cold build before the toolchain
 
 glslang builds its built-in symbol tables once per process and language (their cost per
 language: docs/figures/tools.md). With two workers the work is split so that each
-language's tables are built in one process only: worker 0 compiles GLSL and checks WGSL and
-ES 3.00, worker 1 checks HLSL and ES 3.10, and builds its tables while worker 0 compiles.
-(More workers share the phases freely; the two first ones are warmed the same way.)
+language's tables are built in one process only and the two workers' busy times are close
+(docs/figures/build.md, per worker): worker 0 compiles GLSL (and spirv-vals it), then checks
+WGSL, ES 3.00 and ES 3.10; worker 1 checks HLSL, glslang's costliest validation. (More
+workers share the phases freely; the two first ones are warmed the same way.)
 """
 SPLIT = {0: ["wgsl", "glsl300es", "glsl310es"], 1: ["hlsl"]}
 _V = "void main() { gl_Position = vec4(0.0); }"
