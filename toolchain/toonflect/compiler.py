@@ -110,6 +110,9 @@ class Compiler:
         pool.warm(warm_plan(pool.workers, targets))
 
     def close(self):
+        if self._tint_pool is not None:          # a build that failed before the tint verdicts
+            self._tint_pool.shutdown(cancel_futures=True)
+            self._tint_pool = None
         if self._pool is not None:
             self._pool.close()
             self._pool = None
