@@ -15,7 +15,10 @@ Contract
   float32 inside the function's domain; the conditioned error (ulp beyond what rounding the
   inputs by one ulp makes; the goal is <= 4); NaN and Inf counts over all inputs; the share
   of inputs whose bits differ from vulkan-spirv's. Per function: the float16 emulation's
-  absolute error beside float32's, and whether it stays within the mediump criterion.
+  absolute error beside float32's, and whether it stays within the mediump criterion; the
+  toolchain's mediump variant of each safe function measured on the GLES runtimes (Mesa
+  lowers mediump to float16 on llvmpipe). A default run (-n 16384, seed 1, every function)
+  also writes include/mediump.json, the verdicts the toolchain reads.
 - Deterministic: the inputs depend on -n and --seed only. Exit 1 when a goal is missed
   (a NaN or Inf, or a conditioned error over the bound), so `make bench` notices.
 """
@@ -47,7 +50,7 @@ def _g(x: float) -> str:
     return f"{x:.3g}"
 
 
-def render_figure(rows, devices, n, seed, seconds, meta) -> str:
+def render_figure(rows, devices, n, seed, seconds, meta, mediump=None) -> str:
     by = {}
     for r in rows:
         by.setdefault(r.fn, []).append(r)
@@ -74,8 +77,8 @@ def render_figure(rows, devices, n, seed, seconds, meta) -> str:
     lines += [f"- `{fn.name}`: {fn.note}." for fn in mc.FUNCTIONS if fn.name in by]
     lines += ["", "## float16 (mediump emulation) beside float32", "",
               "Inputs and every intermediate rounded to float16 in NumPy (mediump at half precision, "
-              "as mobile GPUs run it; the software rasterisers here run mediump as highp, so no "
-              "render measures it). Over the domain inputs float16 can hold (0 or 6.1e-5 .. 65504), "
+              "as mobile GPUs run it; Mesa's GLES path on llvmpipe does too, measured in the next "
+              "section; Vulkan, WGSL and HLSL have no mediump here). Over the domain inputs float16 can hold (0 or 6.1e-5 .. 65504), "
               "leaving out those where one float16 ulp of an input moves the float64 result by more "
               "than 0.02 (a branch threshold, or ill-conditioning). Criterion: one ramp texel "
               f"(1/{mc.RAMP_N}) for ramp coordinates and the neighbouring texel for a ramp lookup, 1/255 "
@@ -98,9 +101,58 @@ def render_figure(rows, devices, n, seed, seconds, meta) -> str:
         lines.append(f"| `{fn.name}` | {fn.kind} | {_g(r.max_abs)} | {r.f16_n:,} | {r.f16_jumps:,} | "
                      f"{_g(r.f16_max_abs)} | {_g(r.f16_p99_abs)} | {r.f16_nonfinite} | {verdict} |")
     lines += ["", "A `precision mediump float` variant of the GLSL ES targets is safe only for: "
-              + (", ".join(f"`{x}`" for x in ok_list) or "none") + ".", ""]
+              + (", ".join(f"`{x}`" for x in ok_list) or "none") + ". The toolchain reads the verdicts "
+              "from include/mediump.json (written with this table: `tests/fixtures/math/mathcheck.py "
+              "--mediump`) and ships each GLSL ES stage's mediump variant beside the highp file "
+              "(docs/targets/glsl-es.md, \"The mediump variant\").", ""]
+    if mediump:
+        lines += ["## mediump measured: the shipped mediump variant on the GLES runtimes", "",
+                  "Mesa's GLES path on llvmpipe lowers mediump to 16-bit floats, so the toolchain's mediump "
+                  "variant of each wrapper (the functions above with a yes) runs at half precision there. "
+                  "Columns over the same inputs as the float16 columns: the largest |result - float64|, and "
+                  "the share of inputs whose result equals the NumPy emulation's (within 1e-7).", "",
+                  "| function | runtime | mediump max abs | float16 emulation max abs | equal to the emulation | criterion |",
+                  "| --- | --- | ---: | ---: | ---: | --- |"]
+        for fn in mc.FUNCTIONS:
+            for rt, per in mediump.items():
+                if fn.name in per:
+                    m = per[fn.name]
+                    lines.append(f"| `{fn.name}` | {rt} | {_g(m['max_abs'])} | {_g(m['emu_max_abs'])} | "
+                                 f"{100 * m['equal']:.2f}% | {'within' if m['ok'] else '**over**'} "
+                                 f"{_g(mc.F16_LIMIT[fn.kind])} |")
+        lines.append("")
     lines += ["## Runtimes", ""] + [f"- {rt}: {d}" for rt, d in devices.items()] + [""]
     return "\n".join(lines)
+
+
+def measure_mediump(script, gles: list[str]) -> dict:
+    """{runtime: {fn: {max_abs, emu_max_abs, equal, ok}}}: the wrappers' mediump variants (the
+    functions the toolchain qualifies) run on the GLES runtimes, over the float16 columns' inputs."""
+    import numpy as np
+    if not gles or not script.mediump:
+        return {}
+    got, _ = mc.run(script, gles, mediump=True)
+    out = {}
+    for rt, per in got.items():
+        for fn in script.fns:
+            if f"math_{fn.name}_frag" not in script.mediump:
+                continue
+            a = script.inputs[fn.name]
+            sub = mc.f16_subset(fn, a)
+            ref, emu = mc.reference(fn, a), mc.reference(fn, a, mc.f16)
+            v = per[fn.name].astype(np.float64)
+            with np.errstate(all="ignore"):
+                err = np.abs(v - ref)[sub]
+                err = np.where(np.isfinite(err), err, np.inf)
+                eq = np.all(np.abs(v - emu) <= 1e-7, 1)[sub]
+                emu_err = np.abs(emu - ref)[sub]
+            mx = float(err.max()) if err.size else 0.0
+            out.setdefault(rt, {})[fn.name] = {
+                "max_abs": mx, "emu_max_abs": float(emu_err.max()) if emu_err.size else 0.0,
+                "equal": float(eq.mean()) if eq.size else 1.0,
+                # a float32 result: a texel is k / 255 within 1.5 float32 ulp, hence 1e-6
+                "ok": mx <= mc.F16_LIMIT[fn.kind] * (1 + 1e-6)}
+    return out
 
 
 def goals_missed(rows) -> list[str]:
@@ -127,6 +179,7 @@ def main(argv=None) -> int:
         script = mc.build_script(Path(tmp), args.n, args.seed, args.function)
         results, devices = mc.run(script, rts)
         rows = mc.evaluate(script, results)
+        mediump = measure_mediump(script, [r for r in rts if r.startswith("gles-") and r in results])
         seconds = time.perf_counter() - t0
     for rt, d in devices.items():
         if d.startswith("unavailable"):
@@ -134,13 +187,16 @@ def main(argv=None) -> int:
     missed = goals_missed(rows)
     for m in missed:
         print(f"goal missed: {m}", file=sys.stderr)
-    text = render_figure(rows, devices, args.n, args.seed, seconds, figure_meta(devices))
+    text = render_figure(rows, devices, args.n, args.seed, seconds, figure_meta(devices), mediump)
     if args.no_figure:
         print(text)
     else:
         FIGURE.parent.mkdir(parents=True, exist_ok=True)
         FIGURE.write_text(text)
         print(f"wrote {FIGURE.relative_to(ROOT)}")
+        if (args.n, args.seed, args.function) == (mc.N_DEFAULT, mc.SEED_DEFAULT, None):
+            for p in mc.write_mediump():          # the verdicts as data, for the toolchain
+                print(f"wrote {p}")
     return 1 if missed else 0
 
 

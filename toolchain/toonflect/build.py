@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import manifest as mf
-from . import recipe, targets as tg, writer
+from . import precision, recipe, targets as tg, writer
 from .cache import Cache
 from .compiler import Compiler, Unit, raise_errors
 from .errors import UsageError
@@ -78,6 +78,7 @@ def _compile_units(comp: Compiler, units: list[Unit], target_names: list[str], r
             index.append(keyed[k])
         results = comp.compile(uniq, target_names)
         raise_errors(results)
+        precision.attach(comp, results, target_names)   # the GLSL ES mediump variants, while the pool is up
     finally:
         comp.close()
     report.stages += len(units)
@@ -136,6 +137,7 @@ def _pack_files(comp, target_names, selection, report, variant_filter, shaders_d
             data = mf.output_bytes(res, t)
             if data is not None:
                 files[rel] = data
+        files.update(precision.files(res, rels))
         tentry = techniques.setdefault(tech.name, mf.technique_entry(tech))
         ventry = tentry["variants"].setdefault(v.name, {"features": dict(v.features), "stages": {}})
         ventry["stages"][st] = mf.stage_entry(res, target_names, rels)
@@ -222,6 +224,7 @@ def compile_files(paths: list[Path], out: Path, target_names: list[str], include
             data = mf.output_bytes(res, t)
             if data is not None:
                 files[rel] = data
+        files.update(precision.files(res, rels))
         shaders[u.source.name] = mf.stage_entry(res, target_names, rels)
     doc = mf.document(versions, {t: tdefs[t] for t in target_names}, shaders=shaders)
     files["manifest.json"] = mf.dumps(doc)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 
+from . import precision
 from .compiler import StageResult
 from .paths import display
 
@@ -150,6 +151,7 @@ def _target_entry(res: StageResult, t: str, rel: str) -> dict:
         e["storage_blocks"] = b.get("storage_blocks", [])
         e["samplers"] = _sampler_units(b.get("samplers", []))
         e["push_constant"] = b.get("push_constant")
+        e["mediump"] = precision.manifest_entry(res, t, rel, e)      # docs/targets/glsl-es.md
     return e
 
 

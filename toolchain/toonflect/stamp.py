@@ -3,8 +3,9 @@
 Contract
 - After every successful `toonflect build`, a stamp records the stat (size, mtime, ctime,
   inode) of everything the build read and wrote: every file under the shader and include
-  folders, the target definitions, the schemas, the toolchain's own Python files, the
-  native compiler binary and tint, and every file of the pack (with the names at its top).
+  folders (and include/mediump.json), the target definitions, the schemas, the toolchain's
+  own Python files, the native compiler binary and tint, and every file of the pack (with
+  the names at its top).
 - A later `toonflect build` with the same arguments in the same folder whose stat list is
   equal prints the last report (nothing compiled, nothing written) and exits: nothing can
   have changed, since any edit of a file changes its ctime, which no tool can set back.
@@ -80,7 +81,10 @@ def _state(opts) -> str:
 
     for d in (shaders, include, os.path.join(_ROOT, "docs", "schemas"), os.path.join(_ROOT, "toolchain", "toonflect")):
         walk(d)
-    for p in [native, _which("tint") or "(no tint)"] + [os.path.join(_ROOT, "targets", f"{t}.toml") for t in TARGETS]:
+    # include/mediump.json: the mediump list (precision.py) is read from the repository's
+    # include folder even when --include names another
+    for p in [native, _which("tint") or "(no tint)", os.path.join(_ROOT, "include", "mediump.json")] + \
+            [os.path.join(_ROOT, "targets", f"{t}.toml") for t in TARGETS]:
         add(p)
     for t in TARGETS:
         if t in chosen:

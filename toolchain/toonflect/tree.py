@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import manifest as mf
+from . import precision
 from . import targets as tg
 from .compiler import Unit
 from .errors import UsageError
@@ -198,6 +199,7 @@ def compile_tree(paths: list[Path], out: Path, target_names: list[str], include_
     try:
         results = comp.compile(units, target_names)
         fills = _gap_fills(comp, results) if "hlsl" in target_names else {}
+        precision.attach(comp, results, target_names, strict=False)   # GLSL ES mediump variants
     finally:
         comp.close()
     report.compiled, report.translated = comp.compiled, comp.translated
@@ -211,6 +213,7 @@ def compile_tree(paths: list[Path], out: Path, target_names: list[str], include_
             data = mf.output_bytes(res, t) if st[t]["status"] == "ok" else None
             if data is not None:
                 files[rel] = data
+        files.update(precision.files(res, {t: r for t, r in rels.items() if st[t]["status"] == "ok"}))
         entry = {"stage": res.unit.stage, "source": display(res.unit.source)}
         if res.spirv is not None and res.reflection is not None:
             entry = mf.stage_entry(res, target_names, rels)
