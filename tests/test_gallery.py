@@ -128,6 +128,23 @@ def test_the_water_colour_control_repaints_open_water_only(pages):
     assert errors == []
 
 
+def test_the_outline_colour_control_repaints_the_outlines_only(pages):
+    """The outline composite paints the scene's outline colour over every outline pixel: set to
+    red, exactly the pixels that were the default black outline turn red."""
+    page, errors = pages["webgl2"]
+    before = _frames(page, "toon-basics")
+    page.evaluate("gallery.set('toon-basics', 'scene.outline_color', [1, 0, 0])")
+    after = _frames(page, "toon-basics")
+    page.evaluate("gallery.set('toon-basics', 'scene.outline_color', [0, 0, 0])")
+    for b, a in zip(before, after):
+        outline = np.all(b[..., :3] == 0, axis=-1)
+        assert outline.sum() > 500
+        bad = ~np.all(a[outline][:, :3] == [255, 0, 0], axis=-1)
+        assert not bad.any(), (bad.sum(), a[outline][bad][:5])
+        assert np.array_equal(a[~outline], b[~outline])
+    assert errors == []
+
+
 def test_a_ramp_and_an_outline_width_change_the_frame(pages):
     page, errors = pages["webgl2"]
     before = _frames(page, "toon-basics")
@@ -165,7 +182,8 @@ def test_a_direct_control_written_anywhere_in_its_range_is_the_planners_frame(si
             v = min(v, c["max"])
         else:
             continue
-        moved = pl.emit({o: {c["param"]: v} for o in c["objects"]})
+        moved = (pl.emit({}, {c["param"]: tuple(v)}) if c["technique"] == "scene"
+                 else pl.emit({o: {c["param"]: v} for o in c["objects"]}))
         assert gallery._apply(base, c["targets"], c["kind"], v) == moved.blobs, c["id"]
         checked += 1
     assert checked >= 4

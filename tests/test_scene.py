@@ -168,7 +168,7 @@ ERROR_CASES = {
     "unknown key": (lambda d: d["objects"][1].update(colour=[1, 0, 0]),
                     [": objects[1].colour: unknown key; allowed keys: name, mesh, transform, technique, params, keys"]),
     "unknown top-level key": (lambda d: d.update(frame=3),
-                              [": frame: unknown key; allowed keys: name, size, frames, background, camera, "
+                              [": frame: unknown key; allowed keys: name, size, frames, background, outline_color, camera, "
                                "lights, ramps, textures, objects"]),
     "unknown mesh parameter": (lambda d: d["objects"][0]["mesh"].update(radus=2),
                                [": objects[0].mesh.radus: unknown key; allowed keys: kind, radius, segments, rings"]),

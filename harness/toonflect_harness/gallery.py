@@ -45,7 +45,7 @@ from pathlib import Path
 
 from . import planner, techniques
 from .scene import Scene
-from .technique import PlanError
+from .technique import Param, PlanError
 
 HERE = Path(__file__).resolve().parent
 PAGE = HERE.parent / "gallery"           # index.html, gallery.mjs, gallery.css
@@ -112,10 +112,11 @@ def _direct_targets(base, moved, kind: str, old, new) -> list[dict] | None:
             wa, wb = a[off:off + 4], b[off:off + 4]
             if wa == wb:
                 continue
-            hit = next(((enc, k) for k in range(len(news)) for enc in ENCODINGS
-                        if _encode(enc, olds[k]) == wa and _encode(enc, news[k]) == wb), None)
-            if hit is None:
+            hits = {(enc, k) for k in range(len(news)) for enc in ENCODINGS
+                    if _encode(enc, olds[k]) == wa and _encode(enc, news[k]) == wb}
+            if len({k for _, k in hits}) != 1:        # no component, or more than one: not direct
                 return None
+            hit = min(hits)
             buf, fi = owner[rel]
             targets.append({"buffer": buf, "frame": fi, "offset": off, "type": hit[0], "component": hit[1]})
     return targets or None
@@ -141,12 +142,12 @@ class _Planner:
         self.scene, self.manifest, self.options = scene, manifest, options
         self.params = planner.check_params(scene)
 
-    def emit(self, changes: dict[str, dict]):
-        """The FrameScript with `changes` (object -> {param: value}) applied; a PlanError for
-        a value the planner refuses."""
+    def emit(self, changes: dict[str, dict], top: dict | None = None):
+        """The FrameScript with `changes` (object -> {param: value}) and `top` (scene field ->
+        value) applied; a PlanError for a value the planner refuses."""
         objs = tuple(dataclasses.replace(o, params={**o.params, **changes[o.name]}) if o.name in changes else o
                      for o in self.scene.objects)
-        sc = dataclasses.replace(self.scene, objects=objs, _meshes=self.scene._meshes)
+        sc = dataclasses.replace(self.scene, objects=objs, _meshes=self.scene._meshes, **(top or {}))
         return planner.emit(planner.decide(sc, **self.options), self.manifest)
 
 
@@ -159,7 +160,8 @@ def _candidates(p, scene: Scene, m) -> list:
     if p.kind == "choice":
         return [c for c in p.choices if c != m]
     if p.kind == "rgb":
-        return [tuple(round((x + d) % 1.0, 4) for x in m) for d in (0.25, 0.5)]
+        # every component moved by a different amount, so that each word names its component
+        return [tuple(round((x + d) % 1.0, 4) for x, d in zip(m, ds)) for ds in ((0.2, 0.45, 0.7), (0.6, 0.3, 0.15))]
     if p.kind not in ("float", "int"):
         return []
     span = max(1.0, abs(float(m)))
@@ -180,6 +182,14 @@ def _candidates(p, scene: Scene, m) -> list:
 
 def _label(tech: str, p) -> str:
     return f"{tech}: {p.name.replace('_', ' ')}"
+
+
+def scene_colours() -> list[tuple[str, str]]:
+    """(field, description) of every top-level colour of the scene format (its schema: the
+    properties that are a `color`), e.g. background, outline_color."""
+    from .scene import schema
+    props = schema()["properties"]
+    return [(k, v.get("description", "")) for k, v in props.items() if v.get("$ref") == "#/$defs/color"]
 
 
 def discover(scene: Scene, manifest, options: dict | None = None, log=lambda m: None):
@@ -205,6 +215,8 @@ def discover(scene: Scene, manifest, options: dict | None = None, log=lambda m: 
             entry = {"id": cid, "technique": tech, "param": p.name, "kind": p.kind, "label": _label(tech, p),
                      "doc": p.doc, "objects": who, "default": list(m) if isinstance(m, tuple) else m}
             cands = _candidates(p, scene, m)
+            if p.name == "outline_width" and "radius" in pl.options:    # wider would need a wider search
+                cands = [v for v in cands if v <= OUTLINE_RADIUS[1]]
             if not cands:
                 skipped.append({**entry, "why": f"a {p.kind} parameter: no values to offer"})
                 continue
@@ -214,6 +226,17 @@ def discover(scene: Scene, manifest, options: dict | None = None, log=lambda m: 
             else:
                 controls.append({**entry, **result})
                 log(f"  {scene.name}: {cid}: {result['mode']}")
+    for name, doc in scene_colours():                # scene-wide colours: same discovery
+        m = tuple(getattr(scene, name))
+        v1, v2 = _candidates(Param(name, "rgb"), scene, m)
+        entry = {"id": f"scene.{name}", "technique": "scene", "param": name, "kind": "rgb",
+                 "label": f"scene: {name.replace('_', ' ')}", "doc": doc, "objects": [], "default": list(m)}
+        e1, e2 = pl.emit({}, {name: v1}), pl.emit({}, {name: v2})
+        t = _direct_targets(base, e1, "rgb", m, v1)
+        if t and _apply(base, t, "rgb", v2) == e2.blobs and _structure(e2.script) == _structure(base.script):
+            controls.append({**entry, "mode": "direct", "targets": t})
+        else:
+            skipped.append({**entry, "why": "moving it changes more than uniform values (e.g. a clear colour)"})
     return base, controls, skipped, alts
 
 

@@ -244,6 +244,7 @@ class Scene:
     ramps: dict[str, Ramp]
     textures: dict[str, Texture]
     objects: tuple[SceneObject, ...]
+    outline_color: Vec3 = (0.0, 0.0, 0.0)                   # the colour of every outline
     _meshes: dict = field(default_factory=dict, repr=False)   # MeshSpec -> Mesh
 
     @property
@@ -672,7 +673,8 @@ def _build(data: dict, path: Path, where: str) -> Scene:
 
     scene = Scene(path=path, name=top.get("name", path.stem), width=data["size"][0], height=data["size"][1],
                   frames=top["frames"], background=_vec(top["background"]), camera=camera,
-                  lights=tuple(lights), ramps=ramps, textures=textures, objects=tuple(objects))
+                  lights=tuple(lights), ramps=ramps, textures=textures, objects=tuple(objects),
+                  outline_color=_vec(top["outline_color"]))
 
     # meshes: built now, so a bad glTF file (or torus) is reported with the scene's errors
     if not errors:

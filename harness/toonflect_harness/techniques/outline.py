@@ -23,7 +23,6 @@ from ..technique import PlanError, Post, Target, Technique
 
 RADII = {"r2": 2, "r4": 4, "r8": 8, "r16": 16, "r32": 32}
 WIDEST = "r32"
-COLOR = (0.0, 0.0, 0.0, 1.0)
 SEARCHES = ("dilate", "separable", "jfa")
 SEPARABLE_FROM = 4        # radius from which the separable search is faster than the dilation
 
@@ -78,7 +77,7 @@ class Outline(Technique):
 
         def dilate(ec, fi):
             st = ec.manifest.stage(self.name, variant, "outline_dilate.frag")
-            style = ec.static_buffer("outline.style", "uniform", pack(st, 0, 0, {"color": COLOR}))
+            style = ec.static_buffer("outline.style", "uniform", pack(st, 0, 0, {"color": [*ctx.scene.outline_color, 1.0]}))
             ec.target_texture(mask, "rgba8unorm", view.size)
             pl = ec.pipeline(self.name, variant, "dilate", [{"format": "rgba8unorm"}], False, depth=False)
             return {"name": view.pass_name("outline_dilate"), "color": [{"texture": mask, "clear": [0, 0, 0, 0]}],
@@ -98,7 +97,7 @@ class Outline(Technique):
         def search_pass(name: str, program: str, prev: str | None, out: str, step: int = 0):
             def emit(ec, fi):
                 st = ec.manifest.stage(self.name, variant, f"outline_{program}.frag")
-                style = ec.static_buffer("outline.style", "uniform", pack(st, 0, 0, {"color": COLOR}))
+                style = ec.static_buffer("outline.style", "uniform", pack(st, 0, 0, {"color": [*ctx.scene.outline_color, 1.0]}))
                 first = int(prev is None)
                 block = ec.static_buffer(f"outline.search.{step}.{first}.{radius}", "uniform",
                                          pack(st, 0, 4, {"search": [step, first, radius, 0]}))
