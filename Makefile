@@ -13,7 +13,7 @@ verify: setup
 	$(TOONFLECT) verify
 
 test: setup
-	$(PY) -m pytest -q -n auto $(PYTEST_ARGS)
+	$(PY) -m pytest -q -n auto --dist loadgroup $(PYTEST_ARGS)
 
 check: setup
 	$(TOONFLECT) build --check

@@ -32,7 +32,8 @@ from toonflect_harness import compare, gallery, planner  # noqa: E402
 from toonflect_harness.scenes import canonical, resolve_scene  # noqa: E402
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="no chromium on PATH (scripts/setup.sh installs Debian's chromium)")
+pytestmark = [pytest.mark.skipif(CHROMIUM is None, reason="no chromium on PATH (scripts/setup.sh installs Debian's chromium)"),
+              pytest.mark.xdist_group("gallery")]      # one build and one browser (make test: --dist loadgroup)
 FLAGS = ["--no-sandbox", "--enable-unsafe-webgpu", "--use-webgpu-adapter=swiftshader", "--enable-unsafe-swiftshader"]
 RUNTIME = {"webgl2": "chromium-webgl2", "webgpu": "chromium-webgpu"}
 
