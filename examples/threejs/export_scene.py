@@ -4,10 +4,10 @@
     .venv/bin/python examples/threejs/export_scene.py --check    # exit 1 if it is out of date
 
 The three.js example builds its scene from this file: what a three.js team would have in its
-own assets (meshes, a camera path, a light, the ramps and streak texture) plus each object's
-technique and params (defaults filled in by the harness's planner). Meshes are the harness's
-(harness/toonflect_harness/meshes.py), so the example draws the same triangles as the
-reference render. Binaries are base64, little-endian: a mesh's `vertices` are float32
+own assets (meshes, a camera path, a light, the ramps and streak texture), the scene's outline
+colour, and each object's technique and params (defaults filled in by the harness's planner).
+Meshes are the harness's (harness/toonflect_harness/meshes.py), so the example draws the same
+triangles as the reference render. Binaries are base64, little-endian: a mesh's `vertices` are float32
 position xyz, normal xyz, uv (8 floats a vertex), its `indices` uint32; textures rgba8, rows
 top first. Nothing here is a matrix: the page makes those with three.js.
 """
@@ -59,6 +59,7 @@ def export(scene_path: Path = SCENE) -> str:
         "size": list(scene.size),
         "frames": scene.frames,
         "background": _floats(scene.background),
+        "outline_color": _floats(scene.outline_color),
         "camera": {"fov_y_deg": scene.camera.fov_y_deg, "near": scene.camera.near, "far": scene.camera.far,
                    "poses": [{k: _floats(getattr(scene.camera_pose(f), k)) for k in ("position", "target", "up")}
                              for f in range(scene.frames)]},

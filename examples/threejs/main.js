@@ -138,7 +138,7 @@ function fullscreen(m) {     // a full-screen triangle: 3 vertices, positions fr
 }
 const mask = target(false);
 const outlineStyle = new Block(dilateProg.stages[1], 0, 0);
-outlineStyle.set({ color: [0, 0, 0, 1] });           // the pack's outline colour: opaque black
+outlineStyle.set({ color: [...scene.outline_color, 1] });   // opaque: the mask's alpha is the coverage
 const composite = fullscreen(material(compositeProg, { '0/2': mask.texture }, { blending: THREE.CustomBlending,
   blendSrc: THREE.SrcAlphaFactor, blendDst: THREE.OneMinusSrcAlphaFactor, blendSrcAlpha: THREE.ZeroFactor,
   blendDstAlpha: THREE.OneFactor, depthTest: false, depthWrite: false }));
