@@ -51,7 +51,9 @@ def test_jump_flooding_steps_reach_the_radius():
     for r in range(1, 65):
         steps = outline.jfa_steps(r)
         assert steps[-len(outline.JFA_EXTRA) - 1] == 1 and sum(steps[:len(steps) - len(outline.JFA_EXTRA)]) >= r
-        assert all(a == 2 * b for a, b in zip(steps, steps[1:len(steps) - len(outline.JFA_EXTRA)]))
+        assert all(a == outline.JFA_BASE * b for a, b in zip(steps, steps[1:len(steps) - len(outline.JFA_EXTRA)]))
+        shrinking = steps[:len(steps) - len(outline.JFA_EXTRA)]
+        assert len(shrinking) == 1 or sum(shrinking[1:]) < r       # the fewest: one step less does not reach
 
 
 def test_the_planner_picks_the_search_by_radius_and_option():

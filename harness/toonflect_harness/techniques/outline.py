@@ -27,18 +27,26 @@ SEARCHES = ("dilate", "separable", "jfa")
 SEPARABLE_FROM = 4        # radius from which the separable search is faster than the dilation
 
 
-JFA_EXTRA = ()            # steps after the halving ones (e.g. (1,): "JFA+1"; measured: it does not repair the misses)
+JFA_EXTRA = ()            # steps after the shrinking ones (e.g. (1,): "JFA+1"; measured: it does not repair the misses)
+JFA_BASE = 2              # steps shrink by this factor. 3 (4 passes instead of 6 at R = 32) was tried: on the
+                          # crowded random scenes of tests/test_outline_search.py it misses about 100 times as
+                          # many pixels (over the test's bound even with JFA+1): two kept candidates do not
+                          # survive jumps that long
 
 
 def jfa_steps(radius: int) -> list[int]:
-    """Jump distances 2^k, ..., 2, 1 whose sum 2^(k+1) - 1 reaches `radius` (>= 1), then JFA_EXTRA."""
+    """Jump distances b^k, ..., b, 1 (b = JFA_BASE), then JFA_EXTRA. A pass of 9 taps at
+    step s moves a candidate by -s, 0 or +s along each axis, so the steps reach every offset
+    up to their sum in balanced base-b digits when b <= 3 (with b = 2, 2^(k+1) - 1; with b = 3,
+    (3^(k+1) - 1) / 2): the fewest steps whose sum reaches `radius` (>= 1). Base 3 needs
+    ceil(log3(2R + 1)) passes where base 2 needs ceil(log2(R + 1)): 4 instead of 6 at R = 32."""
     k = 1
-    while 2 * k - 1 < radius:
-        k *= 2
+    while (JFA_BASE * k - 1) // (JFA_BASE - 1) < radius:
+        k *= JFA_BASE
     out = []
     while k >= 1:
         out.append(k)
-        k //= 2
+        k //= JFA_BASE
     return out + list(JFA_EXTRA)
 
 
