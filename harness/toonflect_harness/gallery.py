@@ -400,7 +400,11 @@ def serve(folder: Path, port: int = 8765, log=print, ready=None) -> None:
         def log_message(self, *a):     # quiet: one line per request is noise here
             pass
 
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", port), functools.partial(Handler, directory=str(folder)))
+    try:
+        httpd = http.server.ThreadingHTTPServer(("127.0.0.1", port), functools.partial(Handler, directory=str(folder)))
+    except OSError as e:
+        raise OSError(e.errno, f"cannot listen there: {e.strerror} (choose another --port, or 0 for any free one)",
+                      f"127.0.0.1:{port}") from None
     url = f"http://127.0.0.1:{httpd.server_address[1]}/"
     log(f"serving {folder} at {url} (Ctrl-C stops)")
     if ready:
