@@ -68,6 +68,8 @@ def _needs() -> str | None:
     """Why nothing can start, or None."""
     if not _browser():
         return f"no chromium on PATH: {SETUP_HINT}"
+    if not os.access(_browser(), os.X_OK):
+        return f"TOONFLECT_CHROMIUM={_browser()} is not an executable file"
     try:
         import playwright.sync_api  # noqa: F401
     except ImportError as e:
@@ -177,9 +179,12 @@ def available(api: str = "webgpu") -> tuple[bool, str]:
     """(True, the adapter / renderer) when chromium, Playwright and that API are there."""
     if api not in APIS:
         return False, f"api must be one of {', '.join(APIS)}, not {api!r}"
+    why = _needs()
+    if why:
+        return False, why
     r = _probe()[api]
     if not r.get("ok"):
-        extra = (" (the browser runs with " + " ".join(FLAGS) + ")") if api == "webgpu" and not _needs() else ""
+        extra = (" (the browser runs with " + " ".join(FLAGS) + ")") if api == "webgpu" else ""
         return False, f"no {api} in chromium: {r.get('why')}{extra}"
     return True, _describe(api, r)
 
