@@ -232,7 +232,7 @@ def write_md(res: dict, cpu: dict, phases: list[dict], n_jobs: int, runs: int, m
     m = {k: spread(v) for k, v in res.items() if v}
     tint = shutil.which("tint")
     cores = meta["machine"]["cores"]
-    lines = figure_header("Build time: toonflect build against the naive script", "bench/bench_build.py", meta)
+    lines = figure_header("Build time: toonflect build against the naive script", "bench/bench_build.py", meta, meta.get("load", ""))
     lines += [f"The pack's {n_jobs} variant-stages, {runs} runs, every case side by side in each run; seconds, "
               f"min / median / max. WGSL validated by naga{' and tint (' + tint + ')' if tint else ' only (tint is not installed: scripts/setup.sh does not install it)'}"
               + ("; the -notint cases are what a user of scripts/setup.sh runs, without tint." if notint else "."),
@@ -286,6 +286,7 @@ def main():
     ap.add_argument("--json", type=Path)
     ap.add_argument("--no-write", action="store_true")
     args = ap.parse_args()
+    load0 = os.getloadavg()[0]
     naga = naga_cli()
     notint_path = path_without_tint()
     res = {k: [] for k in ("cold", "cold-lazy", "cold-notint", "noop", "edit", "touch", "naive", "naive-notint")}
@@ -321,6 +322,7 @@ def main():
                 res["naive-notint"].append(total - tint_s)
             print(f"run {i + 1}/{args.runs}: " + ", ".join(f"{k} {v[-1]:.3f}s" for k, v in res.items() if v), file=sys.stderr)
     meta = figure_meta()
+    meta["load"] = f", load average {load0:.2f} at the start and {os.getloadavg()[0]:.2f} at the end (other work shares the machine)"
     text = write_md(res, cpu, phases, n_jobs, args.runs, meta, bool(notint_path))
     print(text)
     if args.json:

@@ -30,6 +30,7 @@ from __future__ import annotations
 import argparse
 import base64
 import json
+import os
 import shutil
 import statistics
 import subprocess
@@ -227,7 +228,7 @@ def table(title: str, unit: str, rows: list[dict[str, float]]) -> list[str]:
 
 
 def write_md(res: dict, runs: int, meta: dict, defines: dict) -> str:
-    lines = figure_header("Tool costs: one process per file against the in-process server", "bench/bench_tools.py", meta)
+    lines = figure_header("Tool costs: one process per file against the in-process server", "bench/bench_tools.py", meta, meta.get("load", ""))
     lines += [f"{runs} runs, fresh processes in each; milliseconds, min / median / max over the runs. The shader is "
               f"the toon fragment stage (shaders/toon/toon.frag, defines {json.dumps(defines, sort_keys=True)}, "
               "includes flattened). " + ("tint is installed." if shutil.which("tint") else "tint is not installed."), ""]
@@ -249,6 +250,7 @@ def main():
     ap.add_argument("--json", type=Path)
     ap.add_argument("--no-write", action="store_true")
     args = ap.parse_args()
+    load0 = os.getloadavg()[0]
     frag, defines = toon_fragment()
     res = {"startup": [], "per_file": [], "tables": [], "native": []}
     with tempfile.TemporaryDirectory(prefix="toonflect-tools-") as tmp:
@@ -261,6 +263,7 @@ def main():
             res["native"].append(native_round_trips(frag))
             print(f"run {i + 1}/{args.runs}", file=sys.stderr)
     meta = figure_meta()
+    meta["load"] = f", load average {load0:.2f} at the start and {os.getloadavg()[0]:.2f} at the end (other work shares the machine)"
     text = write_md(res, args.runs, meta, defines)
     print(text)
     if args.json:

@@ -438,10 +438,11 @@ class Compiler:
 
     def _tint(self, results: list[StageResult]) -> None:
         """Optional second WGSL validator (Chrome's tint), when a tint binary is installed:
-        the stages not yet started are started (all cores), then every verdict is taken in
-        the order of `results`."""
+        the stages whose tint has not started yet (never submitted, or still queued behind
+        the one-at-a-time pool) run now on all cores, then every verdict is taken in the
+        order of `results`."""
         jobs = [r for r in results if r.outputs.get("wgsl", {}).get("ok")]
-        rest = [r for r in jobs if id(r) not in self._tint_jobs]
+        rest = [r for r in jobs if id(r) not in self._tint_jobs or self._tint_jobs[id(r)].cancel()]
         with ThreadPoolExecutor(max_workers=self.jobs or None) as ex:
             for r in rest:
                 self._tint_jobs[id(r)] = ex.submit(self._tint_check, r.outputs["wgsl"]["text"])
