@@ -18,7 +18,8 @@ from toonflect_harness import compare, planner, render, runtimes  # noqa: E402
 from toonflect_harness.scenes import canonical, resolve_scene     # noqa: E402
 
 SCENES = canonical()
-ALL = list(runtimes.RUNTIMES)
+ALL = runtimes.EXACT          # the bit-exact runtimes (the browser ones: tests/test_exec_chromium.py)
+EVERY = list(runtimes.RUNTIMES)
 
 
 def test_canonical_scenes_exist():
@@ -28,7 +29,7 @@ def test_canonical_scenes_exist():
 def test_every_runtime_is_available_here():
     p = toonflect("runtimes", check=0)
     lines = p.stdout.strip().splitlines()
-    assert [l.split()[0] for l in lines] == ALL
+    assert [l.split()[0] for l in lines] == EVERY
     for l in lines:
         assert l.split()[2] == "yes", l
 
@@ -47,11 +48,11 @@ def test_verify_passes_on_every_scene_and_runtime(verified):
     m = re.search(r"(\d+)/(\d+) comparisons within thresholds", p.stdout)
     n_frames = sum(resolve_scene(s).frames for s in SCENES)
     # per frame: every non-reference runtime against the reference, every runtime against its golden
-    assert int(m.group(1)) == int(m.group(2)) == n_frames * (2 * len(ALL) - 1)
+    assert int(m.group(1)) == int(m.group(2)) == n_frames * (2 * len(EVERY) - 1)
     html = (report / "index.html").read_text()
     for s in SCENES:
         assert s in html
-    for rt in ALL:
+    for rt in EVERY:
         assert rt in html
     imgs = re.findall(r"<img src='([^']+)'>", html)
     assert imgs and all((report / i).is_file() for i in imgs)

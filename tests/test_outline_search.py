@@ -14,7 +14,7 @@ from toonflect_harness import planner, render, runtimes
 from toonflect_harness.scenes import resolve_scene
 from toonflect_harness.techniques import outline
 
-ALL = list(runtimes.RUNTIMES)
+ALL = runtimes.EXACT          # the bit-exact runtimes (the browser ones: tests/test_exec_chromium.py)
 JFA_MISS_BOUND = 1e-4        # share of pixels jump flooding may miss (measured: about 1e-6)
 
 

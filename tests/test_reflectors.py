@@ -12,7 +12,7 @@ from toonflect_harness import planner, render, runtimes, textures, xform   # noq
 from toonflect_harness.scenes import resolve_scene                           # noqa: E402
 from toonflect_harness import reflect                                       # noqa: E402
 
-ALL = list(runtimes.RUNTIMES)
+ALL = runtimes.EXACT          # the bit-exact runtimes (the browser ones: tests/test_exec_chromium.py)
 
 
 def _id(scene, name):

@@ -100,14 +100,14 @@ def index_script(tmp_path_factory):
 @pytest.mark.parametrize("rt_name", list(runtimes.RUNTIMES))
 def test_first_vertex_and_first_instance_per_target(index_script, rt_name, tmp_path):
     """gl_VertexIndex counts from the draw's first vertex on every runtime, gl_InstanceIndex
-    from its first instance on every runtime that has base-instance draws (GLES has none: a
-    located error). vulkan-hlsl included: glslang maps SV_VertexID / SV_InstanceID to Vulkan's
+    from its first instance on every runtime that has base-instance draws (GLES and WebGL 2
+    have none: a located error). vulkan-hlsl included: glslang maps SV_VertexID / SV_InstanceID to Vulkan's
     VertexIndex / InstanceIndex, which include the bases (D3D's do not: docs/targets/hlsl)."""
     rt = runtimes.RUNTIMES[rt_name]
     ok, why = rt.available()
     if not ok:
         pytest.skip(f"{rt_name}: {why}")
-    gles = rt_name.startswith("gles")
+    gles = rt_name.startswith("gles") or rt_name == "chromium-webgl2"      # no base-instance draws
     script = json.loads(json.dumps(index_script["script"]))
     if gles:
         script["frames"] = script["frames"][:1]
@@ -120,5 +120,5 @@ def test_first_vertex_and_first_instance_per_target(index_script, rt_name, tmp_p
     if gles:
         script = json.loads(json.dumps(index_script["script"]))
         out = runtimes.prepare(rt, script, index_script["dir"], tmp_path / "bad")
-        with pytest.raises(ExecutorError, match="first_instance 3: OpenGL ES has no base-instance draws"):
+        with pytest.raises(ExecutorError, match="first_instance 3: (OpenGL ES|WebGL 2) has no base-instance draws"):
             rt.module().execute(out, **rt.kwargs)

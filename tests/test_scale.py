@@ -28,7 +28,7 @@ from framecheck import pixel_rays
 from toonflect_harness import planner, render, runtimes   # noqa: E402
 from toonflect_harness.scene import load_scene, schema     # noqa: E402
 
-ALL = list(runtimes.RUNTIMES)
+ALL = runtimes.EXACT          # the bit-exact runtimes (the browser ones: tests/test_exec_chromium.py)
 BALL = (0.3, 0.0, 0.0), 1.0          # centre, radius
 
 

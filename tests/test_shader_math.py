@@ -155,7 +155,7 @@ def test_adversarial_pose_renders_alike_on_every_runtime(pose, tmp_path):
     assert text != src
     path = tmp_path / f"planar-mirror-{pose}.toml"
     path.write_text(text.replace('name = "planar-mirror"', f'name = "planar-mirror-{pose}"'))
-    all_rt = list(runtimes.RUNTIMES)
+    all_rt = runtimes.EXACT            # bit-exact ones; the browser runtimes' thresholds: test_exec_chromium
     run = render.render_scene(str(path), all_rt, tmp_path / "out", log=lambda m: None)
     assert not run.errors, run.errors
     ref = run.images[runtimes.REFERENCE]

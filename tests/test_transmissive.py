@@ -24,7 +24,7 @@ from framecheck import (Streaks, obj, plane_hit, render_reference, scene_variant
 from toonflect_harness import planner, render, runtimes, textures     # noqa: E402
 from toonflect_harness.scenes import resolve_scene                      # noqa: E402
 
-ALL = list(runtimes.RUNTIMES)
+ALL = runtimes.EXACT          # the bit-exact runtimes (the browser ones: tests/test_exec_chromium.py)
 PLANE_MARGIN = 2e-3        # surface coordinates this close to the glass's edge are left out
 DEPTH_MARGIN = 1e-5        # depth-buffer values this close to the glass's are left out
 
