@@ -29,6 +29,8 @@ bench: setup
 	$(PY) bench/bench_outline.py
 	$(PY) bench/bench_math.py
 	$(PY) bench/bench_scale.py
+	$(PY) bench/bench_browser.py
+	$(PY) bench/gallery_screenshot.py
 
 # A new Debian 12 root (debootstrap), this repository's HEAD cloned into it, then `make setup`,
 # `make verify` and `make test` there, each timed (docs/figures/fresh-check.md). Root; minutes.
