@@ -31,6 +31,7 @@ bench: setup
 	$(PY) bench/bench_scale.py
 	$(PY) bench/bench_browser.py
 	$(PY) bench/gallery_screenshot.py
+	$(PY) bench/bench_threejs.py
 
 # A new Debian 12 root (debootstrap), this repository's HEAD cloned into it, then `make setup`,
 # `make verify` and `make test` there, each timed (docs/figures/fresh-check.md). Root; minutes.

@@ -18,7 +18,6 @@ Skipped, with the reason, only when chromium or examples/threejs/node_modules is
 (scripts/setup.sh installs both)."""
 from __future__ import annotations
 
-import base64
 import shutil
 import subprocess
 import sys
@@ -29,8 +28,9 @@ import pytest
 
 from conftest import ROOT, toonflect
 
-sys.path[:0] = [str(ROOT / "harness")]
+sys.path[:0] = [str(ROOT / "harness"), str(ROOT / "examples" / "threejs")]
 from toonflect_harness import compare  # noqa: E402
+from measure import Page  # noqa: E402
 
 EXAMPLE = ROOT / "examples" / "threejs"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -40,40 +40,20 @@ pytestmark = [
                        reason="examples/threejs/node_modules is not installed (scripts/setup.sh runs npm ci there)"),
 ]
 
-ORIGIN = "http://toonflect.local"
-TYPES = {".html": "text/html", ".js": "text/javascript", ".json": "application/json", ".glsl": "text/plain"}
-# SwiftShader (Chromium's WebGL 2 here) against lavapipe (the reference): measured on this machine,
-# frames 0, 1, 2 differ in 20, 37 and 32 of 76800 pixels (frac_over 0.026 %, 0.048 %, 0.042 %;
-# flip_mean up to 0.0014, flip_p99 up to 0.030), all on silhouettes, outline borders and streak
-# edges. The uniform bytes equal the planner's (three.js's matrices, up to the y sign and 1e-16 for
+# SwiftShader (Chromium's WebGL 2 here) against lavapipe (the reference): measured by
+# bench/bench_threejs.py (docs/figures/threejs.md): a few dozen pixels a frame, all on silhouettes,
+# outline borders and streak edges. The uniform bytes equal the planner's (three.js's matrices, up to the y sign and 1e-16 for
 # the cosine of 90 degrees), and flipping three's y to the pack's convention changes no pixel: the
 # difference is SwiftShader's rasteriser and interpolation at edges, not the example. So the bound
 # is about twice the measured one, and every differing pixel must take a colour the other image has
 # within one pixel of it (an edge moved by at most a pixel; see examples/threejs/README.md).
 THRESHOLD = {"pixel_threshold": 2, "max_abs": 255, "frac_over": 0.001, "flip_mean": 0.003, "flip_p99": 0.06}
 EDGE_RADIUS = 1
-# Chromium's note on every readPixels (the test's readback), not a problem of the page
-BENIGN = "GPU stall due to ReadPixels"
-
-PIXELS = """(frame) => { toonflect.draw(frame); const p = toonflect.pixels(); let s = '';
-  for (let i = 0; i < p.length; i += 0x8000) s += String.fromCharCode.apply(null, p.subarray(i, i + 0x8000));
-  return btoa(s); }"""
-GPU = """() => { const gl = document.createElement('canvas').getContext('webgl2');
-  const e = gl.getExtension('WEBGL_debug_renderer_info');
-  return e ? gl.getParameter(e.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER); }"""
 
 
 def test_export_is_current():
     p = subprocess.run([sys.executable, str(EXAMPLE / "export_scene.py"), "--check"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
-
-
-def _serve(route):
-    rel = route.request.url[len(ORIGIN) + 1:].split("?")[0]
-    path = (ROOT / rel).resolve()
-    if ROOT not in path.parents or not path.is_file():
-        return route.fulfill(status=404, body="not found")
-    return route.fulfill(path=str(path), content_type=TYPES.get(path.suffix, "application/octet-stream"))
 
 
 def _unexplained(a: np.ndarray, b: np.ndarray, r: int = EDGE_RADIUS) -> list[tuple[int, int]]:
@@ -88,40 +68,25 @@ def test_threejs_matches_reference(tmp_path):
     toonflect("render", "--scene", "planar-mirror", "--runtime", "vulkan-spirv", "--out", tmp_path, check=0)
     refs = [compare.read_png(f) for f in sorted((tmp_path / "planar-mirror" / "vulkan-spirv").glob("*.png"))]
     assert len(refs) == 3
-    from playwright.sync_api import sync_playwright
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
-        try:
-            page = browser.new_page()
-            msgs: list[str] = []
-            page.on("console", lambda m: msgs.append(f"console {m.type}: {m.text}")
-                    if m.type in ("error", "warning") and BENIGN not in m.text else None)
-            page.on("pageerror", lambda e: msgs.append(f"page error: {e}"))
-            page.on("requestfailed", lambda r: msgs.append(f"request failed: {r.url}"))
-            page.route(ORIGIN + "/**", _serve)
-            page.goto(f"{ORIGIN}/examples/threejs/index.html")
-            page.wait_for_function("() => window.toonflect || null", timeout=60_000)
-            gpu = page.evaluate(GPU)
-            shot = lambda frame: np.frombuffer(base64.b64decode(page.evaluate(PIXELS, frame)), np.uint8).reshape(240, 320, 4)
-            got = [shot(i) for i in range(len(refs))]
-            for i, (ref, img) in enumerate(zip(refs, got)):
-                c = compare.compare(ref, img)
-                print(f"frame {i} on {gpu}: {c.metrics()}")
-                assert not c.failures(THRESHOLD), (i, gpu, c.failures(THRESHOLD))
-                assert not _unexplained(ref, img) and not _unexplained(img, ref), (i, _unexplained(ref, img)[:10])
-            # the comparison can fail: the picture is not blank, the streaks move between frames,
-            # and one param (the ball's outline width) changes it beyond the threshold
-            assert len(np.unique(got[0].reshape(-1, 4), axis=0)) >= 6, "frame 0 is nearly blank (toon: few colours, but not one)"
-            assert compare.compare(got[0], got[2]).frac_over > 0.01, "frames 0 and 2 are nearly the same picture"
-            page.evaluate("() => { toonflect.scene.objects.find(o => o.name === 'ball').params.outline_width = 0; }")
-            assert compare.compare(refs[0], shot(0)).failures(THRESHOLD), "the ball's outline width changes nothing"
-            # depth: the ball's nearest point at 1.5 x near, straight ahead (N.L 0.54: the lit band). Had
-            # three's -1..1 projection gone into the blocks unchanged (no DEPTH_0_1), naga's z * 2 - w
-            # would clip everything nearer than about 2 x near, and the ball would not be there.
-            page.evaluate("""() => { toonflect.scene.camera.poses[0] =
-              { position: [-0.9, 0.6, 0.6 + 0.6 + 0.45], target: [-0.9, 0.6, 0.6], up: [0, 1, 0] }; }""")
-            near = shot(0)[120, 160, :3]
-            assert near.tolist() == [242, 89, 64], f"a surface at 1.5 x near is not drawn: the centre is {near.tolist()}"
-            assert not msgs, msgs
-        finally:
-            browser.close()
+    with Page(CHROMIUM) as page:
+        gpu, shot = page.gpu, page.frame
+        got = [shot(i) for i in range(len(refs))]
+        for i, (ref, img) in enumerate(zip(refs, got)):
+            c = compare.compare(ref, img)
+            print(f"frame {i} on {gpu}: {c.metrics()}")
+            assert not c.failures(THRESHOLD), (i, gpu, c.failures(THRESHOLD))
+            assert not _unexplained(ref, img) and not _unexplained(img, ref), (i, _unexplained(ref, img)[:10])
+        # the comparison can fail: the picture is not blank, the streaks move between frames,
+        # and one param (the ball's outline width) changes it beyond the threshold
+        assert len(np.unique(got[0].reshape(-1, 4), axis=0)) >= 6, "frame 0 is nearly blank (toon: few colours, but not one)"
+        assert compare.compare(got[0], got[2]).frac_over > 0.01, "frames 0 and 2 are nearly the same picture"
+        page.evaluate("() => { toonflect.scene.objects.find(o => o.name === 'ball').params.outline_width = 0; }")
+        assert compare.compare(refs[0], shot(0)).failures(THRESHOLD), "the ball's outline width changes nothing"
+        # depth: the ball's nearest point at 1.5 x near, straight ahead (N.L 0.54: the lit band). Had
+        # three's -1..1 projection gone into the blocks unchanged (no DEPTH_0_1), naga's z * 2 - w
+        # would clip everything nearer than about 2 x near, and the ball would not be there.
+        page.evaluate("""() => { toonflect.scene.camera.poses[0] =
+          { position: [-0.9, 0.6, 0.6 + 0.6 + 0.45], target: [-0.9, 0.6, 0.6], up: [0, 1, 0] }; }""")
+        near = shot(0)[120, 160, :3]
+        assert near.tolist() == [242, 89, 64], f"a surface at 1.5 x near is not drawn: the centre is {near.tolist()}"
+        assert not page.messages, page.messages
