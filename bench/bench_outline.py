@@ -7,7 +7,7 @@ smallest variant that covers w: r2 .. r32), by each search of the outline techni
 (harness/toonflect_harness/techniques/outline.py):
 - `dilate`: the (2R+1)^2 brute-force dilation, the reference;
 - `separable`: exact, a row pass and a column pass of 2R+1 taps;
-- `jfa`: jump flooding, ceil(log2(R+1)) passes of 9 taps, approximate.
+- `jfa`: jump flooding, len(outline.jfa_steps(R)) passes of 9 taps, approximate.
 on vulkan-spirv and gles-glsl310es. Configurations run N times (default 3; the dilation at
 radius 16 and 32, which takes seconds a frame, once), interleaved, each run starting at
 another configuration, so a slow spell of the shared machine falls on all alike.

@@ -1,5 +1,5 @@
 // outline_jfa.glsl: the outline of Diepstraten & Ertl §3 found by jump flooding (Rong & Tan
-// 2006) instead of a (2r+1)^2 search: log2 passes of 9 taps, each pixel keeping the two best
+// 2006) instead of a (2r+1)^2 search: about log2 passes of 9 taps (steps: techniques/outline.py jfa_steps), each pixel keeping the two best
 // candidates of distinct ids (outline_candidates.glsl; the power diagram's cells are convex,
 // which jump flooding needs). Approximate: a candidate can be lost where a neighbour's two
 // best are both nearer to it than to this pixel (measured: docs/figures/outline.md). Widths

@@ -48,12 +48,18 @@ def crowded(tmp_path, seed: int = 13, size=(308, 143)) -> str:
 
 
 def test_jump_flooding_steps_reach_the_radius():
+    """Every offset up to the radius is a sum of -s, 0 or +s over the steps (what 9-tap passes
+    can carry a candidate across), and no step is longer than the next ones' reach allows."""
     for r in range(1, 65):
         steps = outline.jfa_steps(r)
-        assert steps[-len(outline.JFA_EXTRA) - 1] == 1 and sum(steps[:len(steps) - len(outline.JFA_EXTRA)]) >= r
-        assert all(a == outline.JFA_BASE * b for a, b in zip(steps, steps[1:len(steps) - len(outline.JFA_EXTRA)]))
         shrinking = steps[:len(steps) - len(outline.JFA_EXTRA)]
-        assert len(shrinking) == 1 or sum(shrinking[1:]) < r       # the fewest: one step less does not reach
+        reach = {0}
+        for st in shrinking:
+            reach = {x + d * st for x in reach for d in (-1, 0, 1)}
+        assert set(range(-r, r + 1)) <= reach, (r, steps)
+        assert shrinking[-1] == 1 and shrinking == sorted(shrinking, reverse=True)
+        assert all(st <= 2 * sum(shrinking[i + 1:]) + 1 for i, st in enumerate(shrinking)), (r, steps)
+    assert [len(outline.jfa_steps(r)) for r in (2, 4, 8, 16, 32)] == [2, 2, 3, 4, 5]
 
 
 def test_the_planner_picks_the_search_by_radius_and_option():

@@ -10,7 +10,7 @@ scene (the widest with --no-skip), or the one forced by the `radius` option. Sea
 - `separable`: exact, two passes of 2R+1 taps (`outline_sep_row`, `outline_sep_column`;
   include/outline_separable.glsl): the same mask pixel for pixel;
 - `jfa`: jump flooding (include/outline_jfa.glsl), passes `outline_jfa<i>` of 9 taps with
-  steps 2^k .. 1 then JFA_EXTRA, ping-ponging two rg32uint textures of candidates, the last
+  steps jfa_steps(R) (a top step, then 2^m .. 1) then JFA_EXTRA, ping-ponging two rg32uint textures of candidates, the last
   writing the mask: cost grows with log R; approximate (rare missed pixels, measured).
 The `outline` option picks: "exact" (default): `dilate` below SEPARABLE_FROM, `separable`
 from it (chosen by measurement: docs/figures/outline.md); "fast": `jfa`; or a search by name.
@@ -28,26 +28,24 @@ SEPARABLE_FROM = 4        # radius from which the separable search is faster tha
 
 
 JFA_EXTRA = ()            # steps after the shrinking ones (e.g. (1,): "JFA+1"; measured: it does not repair the misses)
-JFA_BASE = 2              # steps shrink by this factor. 3 (4 passes instead of 6 at R = 32) was tried: on the
-                          # crowded random scenes of tests/test_outline_search.py it misses about 100 times as
-                          # many pixels (over the test's bound even with JFA+1): two kept candidates do not
-                          # survive jumps that long
 
 
 def jfa_steps(radius: int) -> list[int]:
-    """Jump distances b^k, ..., b, 1 (b = JFA_BASE), then JFA_EXTRA. A pass of 9 taps at
-    step s moves a candidate by -s, 0 or +s along each axis, so the steps reach every offset
-    up to their sum in balanced base-b digits when b <= 3 (with b = 2, 2^(k+1) - 1; with b = 3,
-    (3^(k+1) - 1) / 2): the fewest steps whose sum reaches `radius` (>= 1). Base 3 needs
-    ceil(log3(2R + 1)) passes where base 2 needs ceil(log2(R + 1)): 4 instead of 6 at R = 32."""
-    k = 1
-    while (JFA_BASE * k - 1) // (JFA_BASE - 1) < radius:
-        k *= JFA_BASE
-    out = []
-    while k >= 1:
-        out.append(k)
-        k //= JFA_BASE
-    return out + list(JFA_EXTRA)
+    """Jump distances for `radius` (>= 1): the fewest passes whose jumps reach every offset up
+    to the radius, then JFA_EXTRA. A pass of 9 taps at step s moves a candidate by -s, 0 or +s
+    along each axis; steps that reach [-r, r] and one more step s <= 2r + 1 reach [-(r + s),
+    r + s] without a gap. So: binary steps 2^(m-1), ..., 2, 1 (reach r = 2^m - 1) and a top step
+    of max(radius - r, r + 1) (at most 2r + 1), with the fewest binary steps that allow it:
+    r2 -> 2, 1; r8 -> 5, 2, 1; r32 -> 17, 8, 4, 2, 1 (5 passes where halving from 32 needs 6).
+    Base 3 (1, 3, 9, 27: reach 40 in 4 passes) was tried and rejected: on the crowded random
+    scenes of tests/test_outline_search.py it misses far more pixels (over the test's bound,
+    even with JFA+1), as two kept candidates do not survive jumps that long."""
+    m = 0
+    while 3 * (2 ** m - 1) + 1 < radius:
+        m += 1
+    r = 2 ** m - 1
+    top = min(max(radius - r, r + 1), 2 * r + 1)
+    return [top] + [2 ** i for i in range(m - 1, -1, -1)] + list(JFA_EXTRA)
 
 
 class Outline(Technique):
