@@ -9,6 +9,6 @@
 layout(location = 0) out vec4 out_mask;
 
 void main() {
-    float cover = outline_separable_column(outline_ids, outline_prev, ivec2(gl_FragCoord.xy), outline_search.search.z);
+    float cover = outline_separable_column(outline_ids, outline_prev, ivec2(gl_FragCoord.xy), OUTLINE_RADIUS);
     out_mask = vec4(outline.color.rgb, cover * outline.color.a);
 }

@@ -9,5 +9,5 @@
 layout(location = 0) out uvec2 out_candidates;
 
 void main() {
-    out_candidates = outline_separable_row(outline_ids, ivec2(gl_FragCoord.xy), outline_search.search.z);
+    out_candidates = outline_separable_row(outline_ids, ivec2(gl_FragCoord.xy), OUTLINE_RADIUS);
 }

@@ -3,11 +3,11 @@
 precision highp float;
 precision highp int;
 
-struct OutlineSearchUniforms {
-    ivec4 search;
-};
 struct OutlineUniforms {
     vec4 color;
+};
+struct OutlineSearchUniforms {
+    ivec4 search;
 };
 uniform highp usampler2D _group_0_binding_1_fs;
 
@@ -15,11 +15,9 @@ uniform highp usampler2D _group_0_binding_3_fs;
 
 vec4 gen_gl_FragCoord_1 = vec4(0.0);
 
-layout(std140) uniform OutlineSearchUniforms_block_0Fragment { OutlineSearchUniforms _group_0_binding_4_fs; };
-
 vec4 out_mask = vec4(0.0);
 
-layout(std140) uniform OutlineUniforms_block_1Fragment { OutlineUniforms _group_0_binding_0_fs; };
+layout(std140) uniform OutlineUniforms_block_0Fragment { OutlineUniforms _group_0_binding_0_fs; };
 
 layout(location = 0) out vec4 _fs2p_location0;
 
@@ -118,15 +116,14 @@ void main_1() {
     int param_1 = 0;
     vec4 _e21 = gen_gl_FragCoord_1;
     param = ivec2(_e21.xy);
-    int _e26 = _group_0_binding_4_fs.search[2u];
-    param_1 = _e26;
-    float _e27 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(_group_0_binding_1_fs, _group_0_binding_3_fs, param, param_1);
-    cover_1 = _e27;
-    vec4 _e29 = _group_0_binding_0_fs.color;
-    vec3 _e30 = _e29.xyz;
-    float _e31 = cover_1;
-    float _e34 = _group_0_binding_0_fs.color[3u];
-    out_mask = vec4(_e30.x, _e30.y, _e30.z, (_e31 * _e34));
+    param_1 = 32;
+    float _e24 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(_group_0_binding_1_fs, _group_0_binding_3_fs, param, param_1);
+    cover_1 = _e24;
+    vec4 _e26 = _group_0_binding_0_fs.color;
+    vec3 _e27 = _e26.xyz;
+    float _e28 = cover_1;
+    float _e31 = _group_0_binding_0_fs.color[3u];
+    out_mask = vec4(_e27.x, _e27.y, _e27.z, (_e28 * _e31));
     return;
 }
 

@@ -3,19 +3,17 @@
 precision highp float;
 precision highp int;
 
-struct OutlineSearchUniforms {
-    ivec4 search;
-};
 struct OutlineUniforms {
     vec4 color;
+};
+struct OutlineSearchUniforms {
+    ivec4 search;
 };
 uvec2 out_candidates = uvec2(0u);
 
 uniform highp usampler2D _group_0_binding_1_fs;
 
 vec4 gen_gl_FragCoord_1 = vec4(0.0);
-
-layout(std140) uniform OutlineSearchUniforms_block_0Fragment { OutlineSearchUniforms _group_0_binding_4_fs; };
 
 layout(location = 0) out uvec2 _fs2p_location0;
 
@@ -165,10 +163,9 @@ void main_1() {
     int param_9 = 0;
     vec4 _e19 = gen_gl_FragCoord_1;
     param_8 = ivec2(_e19.xy);
-    int _e24 = _group_0_binding_4_fs.search[2u];
-    param_9 = _e24;
-    uvec2 _e25 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(_group_0_binding_1_fs, param_8, param_9);
-    out_candidates = _e25;
+    param_9 = 32;
+    uvec2 _e22 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(_group_0_binding_1_fs, param_8, param_9);
+    out_candidates = _e22;
     return;
 }
 

@@ -1,18 +1,18 @@
-struct OutlineSearchUniforms {
-    int4 search;
-};
-
 struct OutlineUniforms {
     float4 color;
+};
+
+struct OutlineSearchUniforms {
+    int4 search;
 };
 
 Texture2D<uint4> outline_ids : register(t1);
 Texture2D<uint4> outline_prev : register(t3);
 static float4 gl_FragCoord_1 = (float4)0;
-cbuffer outline_search : register(b4) { OutlineSearchUniforms outline_search; }
 static float4 out_mask = (float4)0;
 cbuffer outline : register(b0) { OutlineUniforms outline; }
 Texture2D<float4> outline_mask : register(t2);
+cbuffer outline_search : register(b4) { OutlineSearchUniforms outline_search; }
 
 struct FragmentInput_main {
     float4 gl_FragCoord_2 : SV_Position;
@@ -135,15 +135,14 @@ void main_1()
 
     float4 _e21 = gl_FragCoord_1;
     param = naga_f2i32(_e21.xy);
-    int _e26 = outline_search.search[2u];
-    param_1 = _e26;
-    const float _e27 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, outline_prev, param, param_1);
-    cover_1 = _e27;
-    float4 _e29 = outline.color;
-    float3 _e30 = _e29.xyz;
-    float _e31 = cover_1;
-    float _e34 = outline.color[3u];
-    out_mask = float4(_e30.x, _e30.y, _e30.z, (_e31 * _e34));
+    param_1 = int(16);
+    const float _e24 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, outline_prev, param, param_1);
+    cover_1 = _e24;
+    float4 _e26 = outline.color;
+    float3 _e27 = _e26.xyz;
+    float _e28 = cover_1;
+    float _e31 = outline.color[3u];
+    out_mask = float4(_e27.x, _e27.y, _e27.z, (_e28 * _e31));
     return;
 }
 

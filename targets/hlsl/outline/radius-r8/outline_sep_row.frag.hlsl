@@ -1,18 +1,18 @@
-struct OutlineSearchUniforms {
-    int4 search;
-};
-
 struct OutlineUniforms {
     float4 color;
+};
+
+struct OutlineSearchUniforms {
+    int4 search;
 };
 
 static uint2 out_candidates = (uint2)0;
 Texture2D<uint4> outline_ids : register(t1);
 static float4 gl_FragCoord_1 = (float4)0;
-cbuffer outline_search : register(b4) { OutlineSearchUniforms outline_search; }
 cbuffer outline : register(b0) { OutlineUniforms outline; }
 Texture2D<float4> outline_mask : register(t2);
 Texture2D<uint4> outline_prev : register(t3);
+cbuffer outline_search : register(b4) { OutlineSearchUniforms outline_search; }
 
 struct FragmentInput_main {
     float4 gl_FragCoord_2 : SV_Position;
@@ -189,10 +189,9 @@ void main_1()
 
     float4 _e19 = gl_FragCoord_1;
     param_8 = naga_f2i32(_e19.xy);
-    int _e24 = outline_search.search[2u];
-    param_9 = _e24;
-    const uint2 _e25 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, param_8, param_9);
-    out_candidates = _e25;
+    param_9 = int(8);
+    const uint2 _e22 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, param_8, param_9);
+    out_candidates = _e22;
     return;
 }
 

@@ -1,23 +1,23 @@
-struct OutlineSearchUniforms {
-    search: vec4<i32>,
-}
-
 struct OutlineUniforms {
     color: vec4<f32>,
+}
+
+struct OutlineSearchUniforms {
+    search: vec4<i32>,
 }
 
 var<private> out_candidates: vec2<u32>;
 @group(0) @binding(1) 
 var outline_ids: texture_2d<u32>;
 var<private> gl_FragCoord_1: vec4<f32>;
-@group(0) @binding(4) 
-var<uniform> outline_search: OutlineSearchUniforms;
 @group(0) @binding(0) 
 var<uniform> outline: OutlineUniforms;
 @group(0) @binding(2) 
 var outline_mask: texture_2d<f32>;
 @group(0) @binding(3) 
 var outline_prev: texture_2d<u32>;
+@group(0) @binding(4) 
+var<uniform> outline_search: OutlineSearchUniforms;
 
 fn outline_separable_pack_u0028_i1_u003b_u1_u003b(key: ptr<function, i32>, id: ptr<function, u32>) -> u32 {
     var local: u32;
@@ -167,10 +167,9 @@ fn main_1() {
 
     let _e19 = gl_FragCoord_1;
     param_8 = vec2<i32>(_e19.xy);
-    let _e24 = outline_search.search[2u];
-    param_9 = _e24;
-    let _e25 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, (&param_8), (&param_9));
-    out_candidates = _e25;
+    param_9 = 2i;
+    let _e22 = outline_separable_row_u0028_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, (&param_8), (&param_9));
+    out_candidates = _e22;
     return;
 }
 

@@ -1,9 +1,9 @@
-struct OutlineSearchUniforms {
-    search: vec4<i32>,
-}
-
 struct OutlineUniforms {
     color: vec4<f32>,
+}
+
+struct OutlineSearchUniforms {
+    search: vec4<i32>,
 }
 
 @group(0) @binding(1) 
@@ -11,13 +11,13 @@ var outline_ids: texture_2d<u32>;
 @group(0) @binding(3) 
 var outline_prev: texture_2d<u32>;
 var<private> gl_FragCoord_1: vec4<f32>;
-@group(0) @binding(4) 
-var<uniform> outline_search: OutlineSearchUniforms;
 var<private> out_mask: vec4<f32>;
 @group(0) @binding(0) 
 var<uniform> outline: OutlineUniforms;
 @group(0) @binding(2) 
 var outline_mask: texture_2d<f32>;
+@group(0) @binding(4) 
+var<uniform> outline_search: OutlineSearchUniforms;
 
 fn outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(ids: texture_2d<u32>, rows: texture_2d<u32>, p: ptr<function, vec2<i32>>, radius: ptr<function, i32>) -> f32 {
     var self_id: u32;
@@ -115,15 +115,14 @@ fn main_1() {
 
     let _e21 = gl_FragCoord_1;
     param = vec2<i32>(_e21.xy);
-    let _e26 = outline_search.search[2u];
-    param_1 = _e26;
-    let _e27 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, outline_prev, (&param), (&param_1));
-    cover_1 = _e27;
-    let _e29 = outline.color;
-    let _e30 = _e29.xyz;
-    let _e31 = cover_1;
-    let _e34 = outline.color[3u];
-    out_mask = vec4<f32>(_e30.x, _e30.y, _e30.z, (_e31 * _e34));
+    param_1 = 4i;
+    let _e24 = outline_separable_column_u0028_ut21_u003b_ut21_u003b_vi2_u003b_i1_u003b(outline_ids, outline_prev, (&param), (&param_1));
+    cover_1 = _e24;
+    let _e26 = outline.color;
+    let _e27 = _e26.xyz;
+    let _e28 = cover_1;
+    let _e31 = outline.color[3u];
+    out_mask = vec4<f32>(_e27.x, _e27.y, _e27.z, (_e28 * _e31));
     return;
 }
 
