@@ -14,7 +14,8 @@
 #     only: a file that is not committed is not there);
 #   - runs in it, as root with a clean environment: `make setup` (the first, fresh set-up),
 #     `make setup` again (idempotence: nothing to do), `make verify`, `make test` (with -rs);
-#   - times each step, prints a table, and writes docs/figures/fresh-check.md (date, machine,
+#   - times each step, prints a table, and writes docs/figures/fresh-check.md (and, when every
+#     step passed, README.md's sentence between <!-- generated:fresh-check --> markers) (date, machine,
 #     command, commit, the versions installed in the root, each step's seconds and result);
 #     each step's output goes to build/fresh-check/<step>.log in this checkout;
 #   - removes what it mounted and built on every exit (a trap: also when a step fails or on
@@ -179,6 +180,21 @@ if os.environ.get("SUMMARY"):
     lines += ["Skipped there, and why:" if skips else "Nothing was skipped."] + [f"- `{l}`" for l in skips] + [""]
 (root / "docs" / "figures" / "fresh-check.md").write_text("\n".join(lines))
 print("[fresh-check] wrote docs/figures/fresh-check.md")
+# README's sentence on how long a fresh set-up took: the region between the markers, from
+# the same numbers, so the two are committed together and never disagree
+sec = {n: s for n, s, _ in steps}
+ok = all(r == "ok" for _, _, r in steps)
+readme = root / "README.md"
+text = readme.read_text()
+a, b = "<!-- generated:fresh-check -->", "<!-- /generated:fresh-check -->"
+if a in text and b in text and ok:
+    body = (f"the first set-up took {sec.get('setup', '?')} s (most of it apt and the Rust build), the second "
+            f"{sec.get('setup-again', '?')} s, verify {sec.get('verify', '?')} s and the test suite {sec.get('test', '?')} s")
+    head, rest = text.split(a, 1)
+    readme.write_text(head + a + body + b + rest.split(b, 1)[1])
+    print("[fresh-check] wrote README.md's fresh-check sentence")
+elif not ok:
+    print("[fresh-check] a step failed: README.md's fresh-check sentence left as it was")
 EOF
 exit $failed
 }
