@@ -34,4 +34,4 @@ def test_what_the_rewrites_hide():
         assert int(row[rw][1]) > 0, rw                                  # glslang-only: Slang takes some as shipped
     m = re.search(r"locations equal naga's LOC<n> in (\d+) of (\d+)", row["interface_location"][2])
     assert m and int(m.group(1)) < int(m.group(2))                     # some differ: declaration order wins
-    assert "| `pack: transparent/default/transparent.vert.hlsl` | static_call_init, interface_location | ok (locations differ from LOC<n>) |" in text
+    assert "| `pack: transparent/transparent.vert.hlsl` | static_call_init, interface_location | ok (locations differ from LOC<n>) |" in text

@@ -3,6 +3,7 @@ every output validated, the manifest's interface equal to the SPIR-V reference's
 errors at the canonical file and line, determinism, the cache, concurrent builds."""
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -30,6 +31,35 @@ def stages(manifest):
 
 
 # ----------------------------------------------------------------------------- outputs
+def test_variants_that_compile_a_stage_alike_share_its_file(built_pack):
+    """A stage's file is named by the values of the axes that touch it only, so the variants
+    that compile it alike share one file (a stage no axis touches: beside the variant folders);
+    every file of the pack is some manifest entry's, and within a technique no two files have
+    the same bytes."""
+    pack, _, manifest = built_pack
+    paths = set()
+    for key, s in stages(manifest):
+        tname, vname, sname = key.split("/")
+        feats = manifest["techniques"][tname]["variants"][vname]["features"]
+        axes = sorted(a for a, f in manifest["techniques"][tname]["features"].items() if sname in f["stages"])
+        folder = "/".join([tname] + (["_".join(f"{a}-{feats[a]}" for a in axes)] if axes else []))
+        for t, te in s["targets"].items():
+            if te.get("status") != "ok":
+                continue
+            assert te["path"].startswith(f"{t}/{folder}/{sname}"), (key, t, te["path"])
+            paths.add(te["path"])
+            if te.get("mediump"):
+                paths.add(te["mediump"]["path"])
+    files = {p.relative_to(pack).as_posix() for p in pack.rglob("*") if p.is_file() and p.name != "manifest.json"
+             and not p.name.startswith(".")}
+    assert files == paths
+    seen = {}
+    for f in sorted(files):
+        k = (f.split("/")[1], hashlib.sha256((pack / f).read_bytes()).hexdigest())
+        assert k not in seen, f"{f} has the bytes of {seen[k]}"
+        seen[k] = f
+
+
 def test_every_output_exists_and_is_validated(built_pack):
     pack, report, manifest = built_pack
     n = 0

@@ -7,7 +7,9 @@ Contract
   write leaves the old pack or an "incomplete" marker that the next write heals), under a
   lock on the folder. Files under `<out>/<target>/` that the build did not produce are
   removed, so the folder is exactly the pack.
-- The pack layout is `<out>/<target>/<technique>/<variant>/<stage>.<ext>` plus
+- The pack layout is `<out>/<target>/<technique>/<variant>/<stage>.<ext>`, where a stage's
+  folder names only the axes that touch it (recipe.Technique.stage_folder: one file for the
+  variants that compile it alike; `<technique>/<stage>` for a stage no axis touches), plus
   `<out>/manifest.json`; `compile` writes `<out>/<target>/<file>.<ext>` plus
   `<out>/manifest.json`.
 - `check` builds in memory and lists every file whose committed bytes differ, and an
@@ -132,7 +134,7 @@ def _pack_files(comp, target_names, selection, report, variant_filter, shaders_d
     files: dict[str, bytes] = {}
     techniques: dict[str, dict] = {}
     for (tech, v, st), res in zip(where, results):
-        rels = {t: f"{t}/{tech.name}/{v.name}/{tg.output_name(st, tdefs[t])}" for t in target_names}
+        rels = {t: f"{t}/{tech.stage_folder(st, v)}/{tg.output_name(st, tdefs[t])}" for t in target_names}
         for t, rel in rels.items():
             data = mf.output_bytes(res, t)
             if data is not None:

@@ -4,7 +4,7 @@
 stage files, the programs (vertex + fragment, or compute) an engine builds from them, and
 the feature axes. Each axis sets one #define in the stages it lists; a variant is one value
 per axis. All combinations are valid except those `[variants].exclude` lists. A stage that no
-axis touches is compiled once and shared by every variant.
+axis touches is compiled once and shared by every variant (one file in the pack: stage_folder).
 """
 from __future__ import annotations
 
@@ -54,6 +54,15 @@ class Technique:
     programs: dict[str, dict]
     features: dict[str, Feature]
     excludes: list[dict[str, str]]
+
+    def stage_folder(self, stage: str, variant: "Variant") -> str:
+        """Where `variant`'s `stage` goes in the pack, under `<target>/`: named by the values of
+        only the axes that touch the stage (the variants that agree on those compile it to the
+        same output and share the file): `<technique>/<variant>` when every axis does, e.g.
+        `reflect_transmit/outline-on_shape-curved`; `reflect_transmit/shape-curved` for a
+        stage only `shape` touches; `<technique>` for one that no axis touches."""
+        axes = sorted(a for a, f in self.features.items() if stage in f.stages)
+        return "/".join([self.name, *(["_".join(f"{a}-{variant.features[a]}" for a in axes)] if axes else [])])
 
     def stage_kind(self, stage: str) -> str:
         return STAGE_KINDS[stage.rsplit(".", 1)[1]]
