@@ -1,7 +1,7 @@
-"""tests/corpus/: 67 stages in the styles engines write, through `toonflect compile`: no
+"""tests/corpus/: 71 stages in the styles engines write, through `toonflect compile`: no
 pair is an error, and every pair that is not ok is "unsupported" with the reason expected
-here; the gap fills (inverse for HLSL, input attachments and struct varyings for naga's
-targets) are in the manifest. The table in the docs (bench/corpus_table.py) is current."""
+here; the gap fills (inverse for HLSL, input attachments, struct varyings and arrays of
+textures for naga's targets) are in the manifest. The table in the docs (bench/corpus_table.py) is current."""
 from __future__ import annotations
 
 import json
@@ -16,7 +16,7 @@ NO_SSBO = r"^glsl300es: GLSL ES 3\.00 has no storage buffers"
 EXPECTED = {
     **{(s, "glsl300es"): NO_COMPUTE for s in (
         "compute/bits.comp", "compute/blur_shared.comp", "compute/cull.comp", "compute/emboss.comp",
-        "compute/histogram.comp", "compute/prefix_sum.comp", "compute/sdf_r32.comp", "compute/workgroup_spec.comp",
+        "compute/histogram.comp", "compute/mip_downsample.comp", "compute/prefix_sum.comp", "compute/sdf_r32.comp", "compute/workgroup_spec.comp",
         "particles/simulate.comp", "pbr/brdf_lut.comp")},
     **{(s, "glsl300es"): NO_SSBO for s in ("instancing/ssbo_instances.vert", "particles/billboard.vert", "skinning/skinned.vert")},
     ("compute/emboss.comp", "glsl310es"): r"^glsl310es: read-write image 'img' has format Rgba8Unorm; GLSL ES allows read-write images only in r32f",
@@ -41,7 +41,7 @@ def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
     for k, pattern in EXPECTED.items():
         assert re.search(pattern, got[k]), (k, got[k])
     c = rep["counts"]
-    assert (c["ok"], c["unsupported"], c["error"]) == (320, 15, 0)
+    assert (c["ok"], c["unsupported"], c["error"]) == (339, 16, 0)
     assert c["ok"] / sum(c.values()) >= 0.95
     manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
     m = manifest["shaders"]
@@ -51,6 +51,11 @@ def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
         assert "gap_fills" not in m[rel]["targets"]["spirv"]
         assert all(m[rel]["targets"][t]["gap_fills"] == [fill] for t in NAGA_TARGETS), rel
     assert {c["name"] for c in m["shadow/cascades_cmp.frag"]["combined_samplers"]} == {"cascade_shadow"}
+    for rel, name, size in (("shadow/cascade_maps.frag", "cascade_maps", 4), ("pbr/material_array.frag", "material_textures", 8),
+                            ("post/lut_blend.frag", "luts", 2), ("compute/mip_downsample.comp", "mips", 4)):
+        assert [(a["name"], a["size"]) for a in m[rel]["texture_arrays"]] == [(name, size)], rel
+        assert all(m[rel]["targets"][t].get("gap_fills") == ["texture_arrays"]
+                   for t in NAGA_TARGETS if m[rel]["targets"][t]["status"] == "ok"), rel
     assert m["ssao/ssao.frag"]["spec_constants"][0]["name"] == "KERNEL_SIZE"
     # the docs' corpus table is this compile's (bench/corpus_table.py --check, without a second compile)
     import importlib.util

@@ -45,10 +45,31 @@ layout(constant_id = 7) const float GAIN = 1.5;
 layout(location = 0) out vec4 o;
 void main() { float g = GAIN; o = vec4(1.0, 1.0, 1.0, 1.0) * g; }    // a vec4(GAIN) constructor would be folded
 """
-ARRAY = """#version 450
-layout(set = 0, binding = 0) uniform sampler2D layers[3];
+BINDLESS = """#version 450
+#extension GL_EXT_nonuniform_qualifier : require
+layout(set = 0, binding = 0) uniform sampler2D bindless[];
+layout(location = 0) flat in int id;
 layout(location = 0) out vec4 o;
-void main() { o = texture(layers[1], vec2(0.5)); }
+void main() { o = texture(bindless[nonuniformEXT(id)], vec2(0.5)); }
+"""
+ARRAYS = """#version 450
+layout(set = 0, binding = 0) uniform sampler2DShadow cascades[4];
+layout(set = 0, binding = 1) uniform samplerCube envs[2];
+layout(set = 0, binding = 2) uniform texture2D layers[3];
+layout(set = 0, binding = 3) uniform sampler smp;
+layout(set = 0, binding = 4, rgba8) uniform writeonly image2D outs[2];
+layout(set = 0, binding = 5) uniform U { int pick; } u;
+layout(location = 0) in vec2 uv;
+layout(location = 1) flat in int layer;
+layout(location = 0) out vec4 o;
+vec4 through(samplerCube s, vec3 d) { return textureLod(s, d, 0.0); }
+void main() {
+    float s = 0.0;
+    for (int i = 0; i < 4; i++) s += texture(cascades[i], vec3(uv, 0.5));
+    o = vec4(s) + texture(envs[layer], vec3(uv, 1.0)) + texture(sampler2D(layers[1], smp), uv);
+    o += through(envs[u.pick], vec3(uv, 1.0)) + vec4(textureSize(sampler2D(layers[u.pick], smp), 0), 0, 0);
+    imageStore(outs[layer & 1], ivec2(gl_FragCoord.xy), o);
+}
 """
 
 
@@ -92,8 +113,78 @@ def test_combined_samplers_every_target_and_what_each_binds(tmp_path):
     assert "its split sampler would take binding 1, which 'env' uses" in p.stdout
 
 
+def test_arrays_of_textures_are_one_variable_per_element_on_naga_targets(tmp_path):
+    """sampler_arrays.rs: arrays of combined samplers (2D shadow, cube), of textures and of
+    storage images, by constant, uniform, loop and varying indices, compile to every target
+    that has the resource kinds (no binding arrays); implicit-LOD samples are done on every
+    element and selected, the rest go through a generated switch; the manifest says where
+    each element is bound per target; naga's input is valid SPIR-V (spirv-val)."""
+    _tree(tmp_path, {"src/arrays.frag": ARRAYS})
+    dump = tmp_path / "naga_input.spv"
+    p = toonflect("compile", tmp_path / "src", "--out", tmp_path / "out", "--require", "spirv,wgsl,hlsl,glsl310es",
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "cache"), "TOONFLECT_NATIVE_DUMP_NAGA_INPUT": str(dump)})
+    assert re.search(r"arrays\.frag +ok +ok +ok +unsupported +ok", p.stdout), p.stdout   # ES 3.00: no image stores
+    v = subprocess.run(["spirv-val", "--target-env", "vulkan1.1", dump], capture_output=True, text=True)
+    assert v.returncode == 0, v.stdout + v.stderr
+    m = _manifest(tmp_path)["shaders"]["arrays.frag"]
+    arrays = {a["name"]: a for a in m["texture_arrays"]}
+    assert {n: (a["kind"], a["size"], a["binding"]) for n, a in arrays.items()} == {
+        "cascades": ("combined_image_sampler", 4, 0), "envs": ("combined_image_sampler", 2, 1),
+        "layers": ("texture", 3, 2), "outs": ("storage_texture", 2, 4)}
+    # element 0 at the array's binding, the others after the highest binding the set uses (5)
+    assert [e["binding"] for e in arrays["cascades"]["elements"]] == [0, 6, 7, 8]
+    assert [e["binding"] for e in arrays["envs"]["elements"]] == [1, 9]
+    assert [e["binding"] for e in arrays["layers"]["elements"]] == [2, 10, 11]
+    assert [e["binding"] for e in arrays["outs"]["elements"]] == [4, 12]
+    assert m["targets"]["wgsl"]["gap_fills"] == ["texture_arrays"]
+    cs = {c["name"]: c for c in m["combined_samplers"]}
+    assert cs["cascades_2"]["targets"]["spirv"] == {"set": 0, "binding": 0, "array_element": 2,
+                                                   "combined_image_sampler": "cascades", "kind": "combined_image_sampler"}
+    assert cs["cascades_2"]["targets"]["wgsl"] == {"texture": {"group": 0, "binding": 7}, "sampler": {"group": 0, "binding": 107}}
+    res = {r["name"]: r for r in m["resources"]}
+    assert res["layers_2"]["targets"]["spirv"] == {"set": 0, "binding": 2, "array_element": 2}
+    assert res["layers_2"]["targets"]["wgsl"] == {"group": 0, "binding": 11}
+    wgsl = (tmp_path / "out" / "wgsl" / "arrays.frag.wgsl").read_text()
+    assert "binding_array" not in wgsl
+    assert wgsl.count("textureSampleCompare(") == 4 and "select(" in wgsl      # the loop's sample: all 4, selected
+    assert re.search(r"fn envs_element_switch\w*\(", wgsl) and re.search(r"fn outs_element_switch\w*\(", wgsl)
+    es = (tmp_path / "out" / "glsl310es" / "arrays.frag.glsl").read_text()
+    assert "switch(" in es and "[" not in re.sub(r"\[\d\]|\w+\[\w+\]", "", es.split("void main")[0]).replace("[]", "")
+    # the shipped SPIR-V keeps the arrays
+    spv = subprocess.run(["spirv-dis", tmp_path / "out" / "spirv" / "arrays.frag.spv"], capture_output=True, text=True).stdout
+    assert "%_arr_" in spv and "element_switch" not in spv
+
+
+MODULO = """#version 450
+layout(set = 0, binding = 0) uniform U { ivec4 a; ivec4 b; } u;
+layout(location = 0) out vec4 o;
+void main() { o = vec4(u.a % u.b) + vec4(u.a.x % 7); }
+"""
+
+
+def test_signed_modulo_is_integer_operations_on_naga_targets(tmp_path):
+    """OpSMod (GLSL `%` on ints): naga 30 alone refuses it on vectors and computes it in
+    floats; the signed_modulo fill gives every naga target integer operations, valid SPIR-V
+    in (spirv-val), the shipped SPIR-V untouched."""
+    _tree(tmp_path, {"src/mod.frag": MODULO})
+    dump = tmp_path / "naga_input.spv"
+    p = toonflect("compile", tmp_path / "src", "--out", tmp_path / "out",
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "cache"), "TOONFLECT_NATIVE_DUMP_NAGA_INPUT": str(dump)})
+    assert re.search(r"mod\.frag +ok +ok +ok +ok +ok", p.stdout), p.stdout
+    v = subprocess.run(["spirv-val", "--target-env", "vulkan1.1", dump], capture_output=True, text=True)
+    assert v.returncode == 0, v.stdout + v.stderr
+    dis = subprocess.run(["spirv-dis", dump], capture_output=True, text=True).stdout
+    assert "OpSMod" not in dis and dis.count("OpSRem") == 2
+    m = _manifest(tmp_path)["shaders"]["mod.frag"]["targets"]
+    assert all(m[t]["gap_fills"] == ["signed_modulo"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
+    wgsl = (tmp_path / "out" / "wgsl" / "mod.frag.wgsl").read_text()
+    assert "floor(" not in wgsl and wgsl.count(" % ") == 2
+    spv = subprocess.run(["spirv-dis", tmp_path / "out" / "spirv" / "mod.frag.spv"], capture_output=True, text=True).stdout
+    assert spv.count("OpSMod") == 2
+
+
 def test_per_target_results_never_all_or_nothing_and_never_empty(tmp_path):
-    _tree(tmp_path, {"t/gbuffer.vert": INVERSE, "t/emboss.comp": EMBOSS, "t/layers.frag": ARRAY})
+    _tree(tmp_path, {"t/gbuffer.vert": INVERSE, "t/emboss.comp": EMBOSS, "t/bindless.frag": BINDLESS})
     p = _compile(tmp_path, tmp_path / "t", "--json", check=1)
     rep = json.loads(p.stdout)
     st = {k: {t: v["status"] for t, v in s["targets"].items()} for k, s in rep["stages"].items()}
@@ -108,11 +199,13 @@ def test_per_target_results_never_all_or_nothing_and_never_empty(tmp_path):
     reasons = {t: v.get("reason") for t, v in rep["stages"]["emboss.comp"]["targets"].items()}
     assert reasons["glsl300es"] == "glsl300es: GLSL ES 3.00 has no compute shaders"
     assert reasons["glsl310es"].startswith("glsl310es: read-write image 'img' has format Rgba8Unorm") and "r32f" in reasons["glsl310es"]
-    # arrays of combined samplers: SPIR-V only, each other target says why
-    lay = rep["stages"]["layers.frag"]["targets"]
-    assert lay["spirv"]["status"] == "ok"
-    assert "binding_array extension" in lay["wgsl"]["reason"] and lay["wgsl"]["reason"].startswith("wgsl: ")
-    assert "naga 30's GLSL writer" in lay["glsl310es"]["reason"]
+    # a runtime-sized array of combined samplers (descriptor indexing): SPIR-V only, each
+    # other target says why
+    bindless = rep["stages"]["bindless.frag"]["targets"]
+    assert bindless["spirv"]["status"] == "ok"
+    for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"):
+        assert bindless[t]["reason"].startswith(f"{t}: combined image sampler: runtime-sized array of combined image samplers"), bindless[t]
+        assert "(descriptor indexing) is not supported" in bindless[t]["reason"]
     for s in rep["stages"].values():
         for t, v in s["targets"].items():
             assert v["status"] == "ok" or (v.get("reason") or v.get("message") or "").strip(), (t, v)

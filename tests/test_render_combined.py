@@ -4,7 +4,9 @@ target but SPIR-V; the cube a FrameScript "cube" texture), a specialization cons
 GLSL ES), a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
 Dawn, a plain uniform on GLES) inverse() (the HLSL writer's gap fill, rendered on
 vulkan-hlsl) and struct-typed varyings (flattened for naga's targets), each bit-exact with the pixels computed in the fixture
-(tests/fixtures/combined/scene.py), so equal to the reference too."""
+(tests/fixtures/combined/scene.py), so equal to the reference too; and an array of combined
+samplers (one variable per element for naga's targets, SPIR-V a descriptor array) and signed
+modulo (exact integer operations for naga's targets)."""
 from __future__ import annotations
 
 import importlib.util
@@ -24,7 +26,7 @@ if not hasattr(scene, "build"):
 from toonflect_harness import runtimes  # noqa: E402  (scene.py puts harness/ on sys.path)
 from toonflect_harness.result import ExecutorError  # noqa: E402
 
-SCRIPTS = ("combined", "cube", "push", "inverse", "varyings")
+SCRIPTS = ("combined", "cube", "push", "inverse", "varyings", "arrays", "modulo")
 
 
 @pytest.fixture(scope="module")
@@ -54,6 +56,13 @@ def test_bit_exact_with_the_computed_pixels(built, name, rt_name, tmp_path):
     kinds = [b["kind"] for b in prepared["frames"][0]["passes"][0]["draws"][0]["bindings"]]
     if name in ("combined", "cube"):   # SPIR-V binds the combined sampler, every other target the split
         assert kinds == (["combined_image_sampler"] if rt_name == "vulkan-spirv" else ["texture", "sampler"])
+    if name == "arrays":    # SPIR-V: the array's 3 elements at binding 0; the others: each element's own
+        bs = [b for b in prepared["frames"][0]["passes"][0]["draws"][0]["bindings"] if b["kind"] != "uniform_buffer"]
+        if rt_name == "vulkan-spirv":
+            assert [(b["binding"], b["array_element"]) for b in bs] == [(0, 0), (0, 1), (0, 2)]
+        else:
+            assert [(b["kind"], b["binding"]) for b in bs] == [("texture", 0), ("sampler", 100), ("texture", 2),
+                                                               ("sampler", 102), ("texture", 3), ("sampler", 103)]
 
 
 def test_the_manifest_says_what_each_target_made_of_them(built):
@@ -73,6 +82,27 @@ def test_the_manifest_says_what_each_target_made_of_them(built):
     pc = m["push.frag"]["push_constants"]
     assert [(x["name"], x["offset"]) for x in pc["members"]] == [("tint", 0), ("scale", 16)]
     assert m["push.frag"]["targets"]["glsl300es"]["push_constant"] == "_immediates_binding_fs"
+    arr = m["arrays.frag"]["texture_arrays"][0]
+    assert (arr["name"], arr["size"], [e["binding"] for e in arr["elements"]]) == ("texs", 3, [0, 2, 3])
+    assert all("texture_arrays" in m["arrays.frag"]["targets"][t]["gap_fills"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
+    assert all(m["modulo.frag"]["targets"][t]["gap_fills"] == ["signed_modulo"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
+
+
+def test_an_array_element_missing_from_the_draw_is_a_located_error(built, tmp_path):
+    rt = runtimes.RUNTIMES["vulkan-spirv"]
+    ok, why = rt.available()
+    if not ok:
+        pytest.skip(why)
+    b = built["arrays"]
+    for change, pattern in (
+            (lambda bs: bs.pop(2), r"uses set 0 binding 0, an array of 3; the draw does not bind element\(s\) \[2\]"),
+            (lambda bs: bs[1].update(array_element=3), r"binding 1 \(set 0, binding 0\): array_element 3 is not an element of the shader's array of 3"),
+            (lambda bs: bs[1].update(array_element=0), r"set 0 binding 0 element 0 is bound twice")):
+        script = json.loads(json.dumps(b["script"]))
+        change(script["frames"][0]["passes"][0]["draws"][0]["bindings"])
+        out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad")
+        with pytest.raises(ExecutorError, match=pattern):
+            rt.module().execute(out)
 
 
 def test_push_constants_missing_from_the_draw_is_a_located_error(built, tmp_path):

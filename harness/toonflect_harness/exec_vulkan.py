@@ -213,6 +213,7 @@ class _PipelineInfo:
     compute: bool
     bindings: dict = field(default_factory=dict)   # (set, binding) -> kind, from the draws
     shader_uses: dict = field(default_factory=dict)  # (set, binding) -> (kind, module key)
+    array_sizes: dict = field(default_factory=dict)  # (set, binding) -> descriptor count, > 1 only
     used_by: str = ""                              # first draw/dispatch using it (messages)
 
 
@@ -378,9 +379,9 @@ class _Script:
                 for item in self.work_items(p):
                     pipe = self.pipelines[item["pipeline"]]
                     sets += 1 + max((s for s, _ in pipe.bindings), default=-1)
-                    for kind in pipe.bindings.values():
+                    for key, kind in pipe.bindings.items():
                         dtype = BINDING_KINDS[kind][0]
-                        counts[dtype] = counts.get(dtype, 0) + 1
+                        counts[dtype] = counts.get(dtype, 0) + pipe.array_sizes.get(key, 1)
             self.max_sets = max(self.max_sets, sets)
             for dtype, n in counts.items():
                 self.max_descriptors[dtype] = max(self.max_descriptors.get(dtype, 0), n)
@@ -435,7 +436,8 @@ class _Script:
                 raise ExecutorError(f"{where}: groups must be [x, y, z] non-negative integers")
         else:
             self._check_draw(where, p, item, pipe)
-        bound: dict = {}
+        bound: dict = {}                 # (set, binding) -> kind
+        elements: dict = {}              # (set, binding) -> array elements bound
         for bi, b in enumerate(item.get("bindings", [])):
             bwhere = f"{where} binding {bi} (set {b.get('set')}, binding {b.get('binding')})"
             kind = b.get("kind")
@@ -459,13 +461,27 @@ class _Script:
                     raise ExecutorError(f"{bwhere}: texture {b['resource']!r} is also an "
                                         "attachment of this pass")
             key = (b["set"], b["binding"])
-            if key in bound:
-                raise ExecutorError(f"{bwhere}: set {key[0]} binding {key[1]} is bound twice")
-            bound[key] = kind
+            n, el = pipe.array_sizes.get(key, 1), b.get("array_element", 0)
+            if not (isinstance(el, int) and not isinstance(el, bool) and 0 <= el < n):
+                raise ExecutorError(f"{bwhere}: array_element {el!r} is not an element of the "
+                                    f"shader's {'array of ' + str(n) if n > 1 else 'single descriptor'}")
+            if el in elements.setdefault(key, set()):
+                raise ExecutorError(f"{bwhere}: set {key[0]} binding {key[1]}"
+                                    f"{f' element {el}' if n > 1 else ''} is bound twice")
+            elements[key].add(el)
+            if bound.setdefault(key, kind) != kind:
+                raise ExecutorError(f"{bwhere}: set {key[0]} binding {key[1]} is bound as "
+                                    f"{bound[key]} and as {kind}")
             if pipe.bindings.setdefault(key, kind) != kind:
                 raise ExecutorError(f"{bwhere}: pipeline {pname!r} has set {key[0]} binding "
                                     f"{key[1]} as {pipe.bindings[key]} elsewhere, here {kind}")
         for key, (kind, module) in sorted(pipe.shader_uses.items()):
+            missing = sorted(set(range(pipe.array_sizes.get(key, 1))) - elements.get(key, set()))
+            if bound.get(key) == kind and missing:
+                raise ExecutorError(f"{where}: shader {module!r} of pipeline {pname!r} uses "
+                                    f"set {key[0]} binding {key[1]}, an array of "
+                                    f"{pipe.array_sizes[key]}; the {'dispatch' if compute else 'draw'} "
+                                    f"does not bind element(s) {missing}")
             if bound.get(key) != kind:
                 got = f"binds it as {bound[key]}" if key in bound else "does not bind it"
                 raise ExecutorError(f"{where}: shader {module!r} of pipeline {pname!r} uses "
@@ -586,6 +602,11 @@ class _Script:
             if kind not in BINDING_KINDS:
                 raise ExecutorError(f"{where}: set {binding[0]} binding {binding[1]} is a "
                                     f"{kind}, which FrameScripts do not support")
+            n = module.array_sizes.get(binding, 1)
+            if pipe.array_sizes.setdefault(binding, n) != n:
+                raise ExecutorError(f"pipeline {pipe.name!r}: set {binding[0]} binding "
+                                    f"{binding[1]} is an array of {pipe.array_sizes[binding]} "
+                                    f"in one stage, of {n} in {key!r}")
             other = pipe.shader_uses.setdefault(binding, (kind, key))
             if other[0] != kind:
                 raise ExecutorError(f"pipeline {pipe.name!r}: set {binding[0]} binding "
@@ -644,6 +665,7 @@ class _Spirv:
         variables: dict = {}              # global variable id -> (pointer type id, class)
         calls: dict = {}                  # function id -> called function ids
         uses: dict = {}                   # function id -> global ids used as pointers
+        constants: dict = {}              # OpConstant id -> its (first) word
         function, i = None, 5
         while i < len(words):
             count, op = words[i] >> 16, words[i] & 0xFFFF
@@ -662,6 +684,8 @@ class _Spirv:
                 types[w[1]] = w
             elif op == 59 and function is None:                    # global OpVariable
                 variables[w[2]] = (w[1], w[3])
+            elif op == 43 and count >= 4:                          # OpConstant
+                constants[w[2]] = w[3]
             elif op == 54:                                         # OpFunction
                 function = w[2]
                 calls[function], uses[function] = set(), set()
@@ -681,6 +705,7 @@ class _Spirv:
                         if variables.get(v, (0, None))[1] == 1 and 30 in decorations.get(v, {}))
             for key, ids in interfaces.items()}
         self.resources = {}                # variable id -> ((set, binding), kind)
+        self.array_sizes = {}              # (set, binding) -> element count of an array
         for var, (ptr, storage) in variables.items():
             deco = decorations.get(var, {})
             if storage == 9:                                       # PushConstant
@@ -689,6 +714,9 @@ class _Spirv:
                 pointee = types.get(ptr, (0, 0, 0, 0))[3]
                 self.resources[var] = ((deco[34], deco[33]),
                                        self._kind(pointee, storage, types, decorations))
+                t = types.get(pointee)
+                if t is not None and t[0] & 0xFFFF == 28 and t[3] in constants:  # OpTypeArray
+                    self.array_sizes[(deco[34], deco[33])] = constants[t[3]]
 
     @staticmethod
     def _kind(type_id, storage, types, decorations) -> str:
@@ -1395,7 +1423,7 @@ class _VulkanRun:
         for set_index in range(1 + max((s for s, _ in info.bindings), default=-1)):
             bindings = [vk.VkDescriptorSetLayoutBinding(
                 binding=b, descriptorType=getattr(vk, BINDING_KINDS[kind][0]),
-                descriptorCount=1, stageFlags=stage_flags)
+                descriptorCount=info.array_sizes.get((s, b), 1), stageFlags=stage_flags)
                 for (s, b), kind in sorted(info.bindings.items()) if s == set_index]
             layout_info = vk.VkDescriptorSetLayoutCreateInfo(pBindings=bindings or None)
             layouts.append(self.own(self._destroyer(vk.vkDestroyDescriptorSetLayout),
@@ -1666,6 +1694,7 @@ class _VulkanRun:
         for b in item.get("bindings", []):
             kind, res = b["kind"], b["resource"]
             write = dict(dstSet=sets[b["set"]], dstBinding=b["binding"], descriptorCount=1,
+                         dstArrayElement=b.get("array_element", 0),
                          descriptorType=getattr(vk, BINDING_KINDS[kind][0]))
             if kind in ("uniform_buffer", "storage_buffer"):
                 info = vk.VkDescriptorBufferInfo(buffer=self.buffers[res].buffer, offset=0,

@@ -106,11 +106,16 @@ def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=Non
 
 
 def split_combined(bindings: list) -> list:
-    """A `combined_image_sampler` binding as every target but SPIR-V binds it: the texture
-    at its set/binding and the sampler at `sampler_binding` (toonflect compile's split;
-    GLSL ES executors combine the two again through the module's samplers table)."""
+    """The bindings as every target but SPIR-V has them. A `combined_image_sampler`: the
+    texture at its set/binding and the sampler at `sampler_binding` (toonflect compile's
+    split; GLSL ES executors combine the two again through the module's samplers table).
+    An element of an array (`array_element`): at its own `element_binding` (toonflect
+    compile gave each element a variable: the manifest's texture_arrays)."""
     out = []
     for b in bindings:
+        if "array_element" in b:
+            b = {k: v for k, v in b.items() if k not in ("array_element", "element_binding")} | \
+                {"binding": b.get("element_binding", b["binding"])}
         if b.get("kind") != "combined_image_sampler":
             out.append(b)
             continue

@@ -380,6 +380,7 @@ class Compiler:
             return
         if r.reflection is None:
             r.reflection = dict(resp["reflection"], combined_samplers=resp.get("combined_samplers") or [],
+                                texture_arrays=resp.get("texture_arrays") or [],
                                 spec_constants=resp.get("spec_constants") or [])
             self.cache.put(keys["reflection"], r.reflection)
         for t in part:

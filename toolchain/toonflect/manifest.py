@@ -174,6 +174,37 @@ def stage_entry(res: StageResult, target_names: list[str], rels: dict[str, str])
     }
 
 
+def _array_elements(res: StageResult) -> dict[str, dict]:
+    """Element variable name -> where SPIR-V has it: the array's set and binding, and the
+    element's index (sampler_arrays.rs made one variable per element for naga's targets)."""
+    out = {}
+    for a in (res.reflection or {}).get("texture_arrays", []):
+        for k, e in enumerate(a["elements"]):
+            out[e["name"]] = {"set": a["set"], "binding": a["binding"], "array": a["name"], "array_element": k}
+    return out
+
+
+def texture_array_entries(res: StageResult, resources: list[dict]) -> list[dict]:
+    """Each array of textures or samplers of the source: SPIR-V keeps the array (one binding,
+    descriptorCount = size); naga's targets get one resource per element, element 0 at the
+    array's binding and element k at `elements[k].binding`. `resources` (the stage entry's,
+    one per element) get `array` / `array_element` and their SPIR-V side corrected."""
+    elems = _array_elements(res)
+    for r in resources:
+        e = elems.get(r.get("name"))
+        if e is None:
+            e = elems.get(r.get("split_from"))
+            if e is None:
+                continue
+        r["array"], r["array_element"] = e["array"], e["array_element"]
+        if "spirv" in r.get("targets", {}):
+            spirv = {"set": e["set"], "binding": e["binding"], "array_element": e["array_element"]}
+            if "combined_image_sampler" in r["targets"]["spirv"]:
+                spirv["combined_image_sampler"] = e["array"]
+            r["targets"]["spirv"] = spirv
+    return [dict(a) for a in (res.reflection or {}).get("texture_arrays", [])]
+
+
 def combined_sampler_entries(res: StageResult, target_names: list[str], resources: list[dict]) -> list[dict]:
     """What each target binds for each combined image sampler of the source: SPIR-V keeps
     the combined sampler at its set/binding; naga's targets see a texture at that binding
@@ -185,6 +216,10 @@ def combined_sampler_entries(res: StageResult, target_names: list[str], resource
         tex = next((r for r in resources if (r["set"], r["binding"]) == (s["set"], s["binding"])), None)
         smp = next((r for r in resources if (r["set"], r["binding"]) == (s["set"], s["sampler_binding"])), None)
         spirv = {"set": s["set"], "binding": s["binding"], "combined_image_sampler": s["name"]}
+        elem = _array_elements(res).get(s["name"])
+        if elem is not None:          # element k of an array: SPIR-V binds the array's element k
+            spirv = {"set": elem["set"], "binding": elem["binding"], "array_element": elem["array_element"],
+                     "combined_image_sampler": elem["array"]}
         for r in (tex, smp):
             if r is not None:
                 r["split_from"] = s["name"]
@@ -200,8 +235,11 @@ def combined_sampler_entries(res: StageResult, target_names: list[str], resource
                 targets[t] = {"texture": tex["targets"][t], "sampler": (smp or {}).get("targets", {}).get(t)}
             else:
                 targets[t] = tex["targets"][t]
-        out.append({"name": s["name"], "set": s["set"], "binding": s["binding"],
-                    "sampler_binding": s["sampler_binding"], "array_size": s.get("array_size"), "targets": targets})
+        e = {"name": s["name"], "set": s["set"], "binding": s["binding"],
+             "sampler_binding": s["sampler_binding"], "targets": targets}
+        if elem is not None:
+            e.update(array=elem["array"], array_element=elem["array_element"])
+        out.append(e)
     return out
 
 

@@ -218,6 +218,7 @@ def compile_tree(paths: list[Path], out: Path, target_names: list[str], include_
         if res.spirv is not None and res.reflection is not None:
             entry = mf.stage_entry(res, target_names, rels)
             entry["combined_samplers"] = mf.combined_sampler_entries(res, target_names, entry["resources"])
+            entry["texture_arrays"] = mf.texture_array_entries(res, entry["resources"])
             entry["spec_constants"] = mf.spec_constant_entries(res, target_names)
             for t in target_names:
                 got = (fills.get(inp.rel, []) if t == "hlsl" else []) + list(res.reflection.get("gap_fills", []))

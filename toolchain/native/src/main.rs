@@ -5,6 +5,7 @@ mod ffi;
 mod hlsl_fix;
 mod panics;
 mod reflect;
+mod sampler_arrays;
 mod spirv_info;
 mod spirv_fill;
 mod spirv_pass;
@@ -219,6 +220,7 @@ fn op_naga_translate(req: &Obj) -> Result<Obj, String> {
     o.insert("reflection".into(), reflection);
     o.insert("outputs".into(), Value::Object(outputs));
     o.insert("combined_samplers".into(), json!(parsed.splits.iter().map(|s| s.json()).collect::<Vec<_>>()));
+    o.insert("texture_arrays".into(), json!(parsed.arrays.iter().map(|a| a.json()).collect::<Vec<_>>()));
     o.insert("spec_constants".into(), json!(parsed.spec_constants));
     o.insert("gap_fills".into(), json!(parsed.gap_fills));
     if opt_bool(req, "timing", false)? {

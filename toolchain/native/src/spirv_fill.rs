@@ -20,7 +20,10 @@
 //!   A member or a use the pass does not handle (a matrix, an array or a struct member, a
 //!   64-bit member, the variable passed to a function or copied) is an error naming it,
 //!   never a wrong module.
-//! Both return `Ok(None)` when the module has nothing to fill, and are deterministic.
+//! - `exact_smod` writes every `OpSMod` (GLSL `%` on signed integers) as SPIR-V defines it,
+//!   from `OpSRem`: naga 30 reads it through floats (inexact above 2^24) and refuses its own
+//!   reading for vectors.
+//! All return `Ok(None)` when the module has nothing to fill, and are deterministic.
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -36,6 +39,7 @@ const OP_TYPE_VECTOR: u32 = 23;
 const OP_TYPE_IMAGE: u32 = 25;
 const OP_TYPE_STRUCT: u32 = 30;
 const OP_TYPE_POINTER: u32 = 32;
+const OP_TYPE_FUNCTION: u32 = 33;
 const OP_CONSTANT: u32 = 43;
 const OP_CONSTANT_COMPOSITE: u32 = 44;
 const OP_CONSTANT_NULL: u32 = 46;
@@ -72,7 +76,7 @@ const IMAGE_OPERAND_LOD: u32 = 0x2;
 const KEPT_DECORATIONS: [u32; 6] = [13, 14, 16, 17, 18, 31]; // NoPerspective Flat Centroid Sample Invariant Component
 
 /// Index of the first word after an `OpEntryPoint`'s name string (its interface ids).
-fn entry_interface_start(i: &Inst) -> usize {
+pub(crate) fn entry_interface_start(i: &Inst) -> usize {
     let mut k = 3;
     while k < i.len() {
         let w = i[k];
@@ -86,16 +90,16 @@ fn entry_interface_start(i: &Inst) -> usize {
 
 /// Existing ids of non-aggregate types (SPIR-V forbids declaring them twice), by key.
 #[derive(Default)]
-struct Types {
+pub(crate) struct Types {
     by_key: HashMap<Vec<u32>, u32>,
-    new: Vec<Inst>,
+    pub(crate) new: Vec<Inst>,
 }
 
 impl Types {
-    fn scan(insts: &[Inst]) -> Types {
+    pub(crate) fn scan(insts: &[Inst]) -> Types {
         let mut t = Types::default();
         for i in insts {
-            if matches!(op(i), OP_TYPE_BOOL | OP_TYPE_INT | OP_TYPE_FLOAT | OP_TYPE_VECTOR | OP_TYPE_POINTER) {
+            if matches!(op(i), OP_TYPE_BOOL | OP_TYPE_INT | OP_TYPE_FLOAT | OP_TYPE_VECTOR | OP_TYPE_POINTER | OP_TYPE_FUNCTION) {
                 let mut key = vec![op(i)];
                 key.extend_from_slice(&i[2..]);
                 t.by_key.entry(key).or_insert(i[1]);
@@ -104,7 +108,7 @@ impl Types {
         t
     }
 
-    fn get(&mut self, bound: &mut u32, opcode: u32, operands: &[u32]) -> u32 {
+    pub(crate) fn get(&mut self, bound: &mut u32, opcode: u32, operands: &[u32]) -> u32 {
         let mut key = vec![opcode];
         key.extend_from_slice(operands);
         if let Some(id) = self.by_key.get(&key) {
@@ -122,7 +126,7 @@ impl Types {
 
 /// The end of the module-scope section (new types, constants and variables go there,
 /// after every definition they may use).
-fn globals_end(insts: &[Inst]) -> usize {
+pub(crate) fn globals_end(insts: &[Inst]) -> usize {
     insts.iter().position(|i| op(i) == OP_FUNCTION).unwrap_or(insts.len())
 }
 
@@ -418,5 +422,103 @@ pub fn flatten_io_structs(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
     out.splice(d..d, new_decor);
     let n = last_of(&out, &[OP_NAME, OP_MEMBER_NAME]).unwrap_or(d);
     out.splice(n..n, new_names);
+    Ok(Some(assemble(header, bound, &out)))
+}
+
+const OP_S_NEGATE: u32 = 126;
+const OP_S_REM: u32 = 138;
+const OP_S_MOD: u32 = 139;
+const OP_SHIFT_RIGHT_ARITHMETIC: u32 = 195;
+const OP_BITWISE_OR: u32 = 197;
+const OP_BITWISE_XOR: u32 = 198;
+const OP_BITWISE_AND: u32 = 199;
+
+/// `OpSMod` -> its exact integer form. naga 30 reads `OpSMod` as
+/// `x - y * int(floor(float(x) / float(y)))`, wrong for |x| > 2^24 and refused by its own
+/// validator for vectors (it casts to a float of the vector's byte size: "Operation Multiply
+/// can't work with ... width: 8"). The fill is SPIR-V's definition (the remainder takes the
+/// divisor's sign) in integer operations only, no select (GLSL ES 3.00 has no integer `mix`):
+/// `r = x srem y; m = ((r ^ y) >> 31) & ((r | -r) >> 31); r + (y & m)` (arithmetic shifts:
+/// `m` is all ones when r != 0 and r, y differ in sign). 32-bit operands only.
+pub fn exact_smod(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
+    let Ok((header, insts)) = parse(words) else { return Ok(None) };
+    if !insts.iter().any(|i| op(i) == OP_S_MOD) {
+        return Ok(None);
+    }
+    let mut bound = header[3];
+    let mut int_width: HashMap<u32, u32> = HashMap::new();
+    let mut vectors: HashMap<u32, (u32, u32)> = HashMap::new(); // vector -> (component, size)
+    let mut int31: HashMap<u32, u32> = HashMap::new();           // int type -> OpConstant 31
+    for i in &insts {
+        match op(i) {
+            OP_TYPE_INT => {
+                int_width.insert(i[1], i[2]);
+            }
+            OP_TYPE_VECTOR => {
+                vectors.insert(i[1], (i[2], i[3]));
+            }
+            OP_CONSTANT if i.len() == 4 && i[3] == 31 => {
+                int31.entry(i[1]).or_insert(i[2]);
+            }
+            _ => {}
+        }
+    }
+    let mut new_consts: Vec<Inst> = Vec::new();
+    let mut shift: HashMap<u32, u32> = HashMap::new();   // operand type -> constant 31 of it
+    let mut body = Vec::with_capacity(insts.len() + 16);
+    let end = globals_end(&insts);
+    let mut fresh = || {
+        bound += 1;
+        bound - 1
+    };
+    for i in &insts[end..] {
+        let (comp, n) = if op(i) == OP_S_MOD { vectors.get(&i[1]).copied().unwrap_or((i[1], 1)) } else { (0, 0) };
+        if op(i) != OP_S_MOD || int_width.get(&comp) != Some(&32) {
+            body.push(i.clone());
+            continue;
+        }
+        let (ty, res, x, y) = (i[1], i[2], i[3], i[4]);
+        let k = match shift.get(&ty) {
+            Some(k) => *k,
+            None => {
+                let s = match int31.get(&comp) {
+                    Some(c) => *c,
+                    None => {
+                        let c = fresh();
+                        new_consts.push(make(OP_CONSTANT, &[comp, c, 31]));
+                        int31.insert(comp, c);
+                        c
+                    }
+                };
+                let k = if n == 1 {
+                    s
+                } else {
+                    let v = fresh();
+                    let mut cc = vec![ty, v];
+                    cc.extend(std::iter::repeat(s).take(n as usize));
+                    new_consts.push(make(OP_CONSTANT_COMPOSITE, &cc));
+                    v
+                };
+                shift.insert(ty, k);
+                k
+            }
+        };
+        let (r, xr, sign, neg, or, nz, m, ym) = (fresh(), fresh(), fresh(), fresh(), fresh(), fresh(), fresh(), fresh());
+        body.push(make(OP_S_REM, &[ty, r, x, y]));
+        body.push(make(OP_BITWISE_XOR, &[ty, xr, r, y]));
+        body.push(make(OP_SHIFT_RIGHT_ARITHMETIC, &[ty, sign, xr, k]));
+        body.push(make(OP_S_NEGATE, &[ty, neg, r]));
+        body.push(make(OP_BITWISE_OR, &[ty, or, r, neg]));
+        body.push(make(OP_SHIFT_RIGHT_ARITHMETIC, &[ty, nz, or, k]));
+        body.push(make(OP_BITWISE_AND, &[ty, m, sign, nz]));
+        body.push(make(OP_BITWISE_AND, &[ty, ym, y, m]));
+        body.push(make(OP_I_ADD, &[ty, res, r, ym]));
+    }
+    if body.len() == insts.len() - end {
+        return Ok(None);     // only non-32-bit ones: left to naga
+    }
+    let mut out: Vec<Inst> = insts[..end].to_vec();
+    out.extend(new_consts);
+    out.extend(body);
     Ok(Some(assemble(header, bound, &out)))
 }

@@ -1,15 +1,15 @@
 //! SPIR-V passes applied to naga's *input* only (the shipped SPIR-V stays glslang's).
 //!
 //! Contract
-//! - `split_combined` rewrites every combined image sampler (`OpTypeSampledImage` variables,
-//!   arrays of them of constant size, and function parameters that take them) into a
-//!   separate image and sampler, because naga 30's SPIR-V reader has no combined image
+//! - `split_combined` rewrites every combined image sampler (`OpTypeSampledImage` variables
+//!   and function parameters that take them; arrays of them were made one variable per
+//!   element by `sampler_arrays::scalarize` before) into a separate image and sampler, because naga 30's SPIR-V reader has no combined image
 //!   samplers ("invalid id"). The image keeps the variable's id, name, set and binding; the
 //!   sampler is a new variable `<name>_sampler` in the same set at binding
 //!   `binding + sampler_offset`. Each `OpLoad` of a combined sampler becomes a load of both
 //!   and an `OpSampledImage` with the original result id, so every user of the value is
-//!   unchanged. A use the pass does not know (a copy, a whole-array load, a runtime array)
-//!   is an error naming the construct, never a wrong module.
+//!   unchanged. A use the pass does not know (a copy, an array, a runtime array) is an
+//!   error naming the construct, never a wrong module.
 //! - `fold_spec_constants` turns every specialization constant into an ordinary constant of
 //!   its default value (`OpSpecConstantOp` evaluated for the integer and boolean operations
 //!   the SPIR-V spec allows in shaders), removes the `SpecId` decorations and writes the
@@ -48,8 +48,6 @@ const OP_FUNCTION_PARAMETER: u32 = 55;
 const OP_FUNCTION_CALL: u32 = 57;
 const OP_VARIABLE: u32 = 59;
 const OP_LOAD: u32 = 61;
-const OP_ACCESS_CHAIN: u32 = 65;
-const OP_IN_BOUNDS_ACCESS_CHAIN: u32 = 66;
 const OP_DECORATE: u32 = 71;
 const OP_SAMPLED_IMAGE: u32 = 86;
 const OP_EXECUTION_MODE_ID: u32 = 331;
@@ -129,25 +127,21 @@ pub struct Split {
     pub set: u32,
     pub binding: u32,
     pub sampler_binding: u32,
-    pub array_size: Option<u32>,
 }
 
 impl Split {
     pub fn json(&self) -> Value {
         json!({"name": self.name, "set": self.set, "binding": self.binding,
-               "sampler_binding": self.sampler_binding, "array_size": self.array_size})
+               "sampler_binding": self.sampler_binding})
     }
 }
 
 struct Splitter {
     bound: u32,
     sampled_image: HashMap<u32, u32>,            // SI type -> image type
-    arrays: HashMap<u32, (u32, u32)>,            // array type -> (element, length id)
     pointers: HashMap<u32, (u32, u32)>,          // pointer type -> (storage class, pointee)
     pointer_of: HashMap<(u32, u32), u32>,        // (storage class, pointee) -> first pointer type
     sampler_type: Option<u32>,
-    img_of: HashMap<u32, u32>,                   // combined type -> image-side type
-    smp_of: HashMap<u32, u32>,                   // combined type -> sampler-side type
     new_types: Vec<(u32, Inst)>,                 // (insert after this id's definition, inst)
 }
 
@@ -158,15 +152,9 @@ impl Splitter {
         id
     }
 
-    /// Whether a (non-pointer) type holds combined samplers: SI, or arrays of them.
+    /// Whether a (non-pointer) type is a combined sampler.
     fn combined(&self, t: u32) -> bool {
-        if self.sampled_image.contains_key(&t) {
-            return true;
-        }
-        match self.arrays.get(&t) {
-            Some((e, _)) => self.combined(*e),
-            None => false,
-        }
+        self.sampled_image.contains_key(&t)
     }
 
     fn combined_ptr(&self, t: u32) -> bool {
@@ -183,26 +171,9 @@ impl Splitter {
         s
     }
 
-    /// (image-side, sampler-side) type of a combined type; new types are inserted after
-    /// the definition of `t`.
+    /// (image-side, sampler-side) type of a combined type.
     fn sides(&mut self, t: u32) -> (u32, u32) {
-        if let (Some(i), Some(s)) = (self.img_of.get(&t), self.smp_of.get(&t)) {
-            return (*i, *s);
-        }
-        let r = if let Some(img) = self.sampled_image.get(&t).copied() {
-            (img, self.sampler(t))
-        } else {
-            let (e, len) = self.arrays[&t];
-            let (ei, es) = self.sides(e);
-            let ai = self.fresh();
-            let as_ = self.fresh();
-            self.new_types.push((t, make(OP_TYPE_ARRAY, &[ai, ei, len])));
-            self.new_types.push((t, make(OP_TYPE_ARRAY, &[as_, es, len])));
-            (ai, as_)
-        };
-        self.img_of.insert(t, r.0);
-        self.smp_of.insert(t, r.1);
-        r
+        (self.sampled_image[&t], self.sampler(t))
     }
 
     fn pointer(&mut self, sc: u32, pointee: u32, after: u32) -> u32 {
@@ -220,7 +191,9 @@ impl Splitter {
     fn ptr_sides(&mut self, ptr: u32) -> (u32, u32) {
         let (sc, pointee) = self.pointers[&ptr];
         let (i, s) = self.sides(pointee);
-        (self.pointer(sc, i, ptr), self.pointer(sc, s, ptr))
+        // a sampler pointer depends on the sampler type only: it goes right after it, first
+        // among the types, before any function type that takes it
+        (self.pointer(sc, i, ptr), self.pointer(sc, s, s))
     }
 }
 
@@ -234,12 +207,9 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
     let mut sp = Splitter {
         bound: header[3],
         sampled_image: HashMap::new(),
-        arrays: HashMap::new(),
         pointers: HashMap::new(),
         pointer_of: HashMap::new(),
         sampler_type: None,
-        img_of: HashMap::new(),
-        smp_of: HashMap::new(),
         new_types: Vec::new(),
     };
     let mut names: HashMap<u32, String> = HashMap::new();
@@ -261,8 +231,8 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
             OP_TYPE_SAMPLED_IMAGE => {
                 sp.sampled_image.insert(i[1], i[2]);
             }
-            OP_TYPE_ARRAY => {
-                sp.arrays.insert(i[1], (i[2], i[3]));
+            OP_TYPE_ARRAY if sp.sampled_image.contains_key(&i[2]) => {
+                return Err("an array of combined image samplers left by sampler_arrays (not supported here)".into());
             }
             OP_TYPE_RUNTIME_ARRAY if sp.sampled_image.contains_key(&i[2]) => {
                 return Err(format!(
@@ -334,9 +304,7 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
                     ));
                 }
                 taken.insert((set, sb), format!("{name}_sampler"));
-                let (_, pointee) = sp.pointers[&inst[1]];
-                let array_size = sp.arrays.get(&pointee).and_then(|(_, len)| constants.get(len).copied());
-                splits.push(Split { name: name.clone(), set, binding, sampler_binding: sb, array_size });
+                splits.push(Split { name: name.clone(), set, binding, sampler_binding: sb });
                 extra_decor.push(make(OP_DECORATE, &[s, DEC_DESCRIPTOR_SET, set]));
                 extra_decor.push(make(OP_DECORATE, &[s, DEC_BINDING, sb]));
                 let mut nm = vec![s];
@@ -353,26 +321,10 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
             OP_FUNCTION_PARAMETER if sp.combined(inst[1]) => {
                 return Err("a combined image sampler passed by value to a function is not supported".into());
             }
-            OP_ACCESS_CHAIN | OP_IN_BOUNDS_ACCESS_CHAIN if split_ids.contains_key(&inst[3]) => {
-                if !sp.combined_ptr(inst[1]) {
-                    return Err("an access chain through a combined image sampler to a non-sampler is not supported".into());
-                }
-                let (pi, ps) = sp.ptr_sides(inst[1]);
-                let s = sp.fresh();
-                let mut a = inst.clone();
-                a[1] = pi;
-                out.push(a);
-                let mut b = inst.clone();
-                b[1] = ps;
-                b[2] = s;
-                b[3] = split_ids[&inst[3]];
-                out.push(b);
-                split_ids.insert(inst[2], s);
-            }
             OP_LOAD if split_ids.contains_key(&inst[3]) => {
                 let ty = inst[1];
                 let Some(&img) = sp.sampled_image.get(&ty) else {
-                    return Err("loading a whole array of combined image samplers is not supported (index it)".into());
+                    return Err("a load of a combined image sampler as another type".into());
                 };
                 let smp = sp.sampler(ty);
                 let (li, ls) = (sp.fresh(), sp.fresh());
@@ -440,6 +392,8 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
             }
         }
     }
+    let smp = sp.sampler_type.expect("a sampler type was made");
+    let after_sampler = pending.remove(&smp).unwrap_or_default();
     if !pending.is_empty() {
         return Err("internal: split types without a place".into());
     }
@@ -448,11 +402,15 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
     if let Some(n) = last_name {
         placed.splice(n..n, extra_names);
     }
-    // One OpTypeSampler, first among the types (it has no operands, and the new types use it)
-    let smp = sp.sampler_type.expect("a sampler type was made");
-    placed.retain(|i| op(i) != OP_TYPE_SAMPLER);
+    // One OpTypeSampler, first among the types (it has no operands, and the new types use
+    // it), followed by the pointers to it
+    let is_sampler_ptr = |i: &Inst| op(i) == OP_TYPE_POINTER && i[3] == smp;
+    let mut head = vec![make(OP_TYPE_SAMPLER, &[smp])];
+    head.extend(placed.iter().filter(|i| is_sampler_ptr(i)).cloned());
+    head.extend(after_sampler);
+    placed.retain(|i| op(i) != OP_TYPE_SAMPLER && !is_sampler_ptr(i));
     let first_type = placed.iter().position(|i| (19..=39).contains(&op(i))).ok_or("no types")?;
-    placed.insert(first_type, make(OP_TYPE_SAMPLER, &[smp]));
+    placed.splice(first_type..first_type, head);
     Ok(Some((assemble(header, sp.bound, &placed), splits)))
 }
 

@@ -56,6 +56,8 @@ pub struct Parsed {
     pub baked: Option<Box<Parsed>>,
     /// Combined image samplers split for naga (spirv_pass::split_combined).
     pub splits: Vec<crate::spirv_pass::Split>,
+    /// Arrays of textures or samplers made into one variable per element (sampler_arrays.rs).
+    pub arrays: Vec<crate::sampler_arrays::ArrayInfo>,
     /// Specialization constants (SpecId, name, type, default) and what naga made of them:
     /// "override" (kept: WGSL `override`) or "folded" (the default value, in every target).
     pub spec_constants: Vec<Value>,
@@ -121,6 +123,7 @@ fn naga_parse(words: &[u32], stage: Option<Stage>, original: &[u32]) -> Result<P
         spv: spirv_info::scan(original),
         baked: None,
         splits: vec![],
+        arrays: vec![],
         spec_constants: vec![],
         spec_folded: false,
         gap_fills: vec![],
@@ -145,12 +148,26 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         input = w;
         gap_fills.push("struct_varyings");
     }
+    if let Some(w) = crate::spirv_fill::exact_smod(&input)? {
+        input = w;
+        gap_fills.push("signed_modulo");
+    }
+    let mut arrays = vec![];
+    if let Some((w, a)) = crate::sampler_arrays::scalarize(&input).map_err(|e| unsupported(format!("arrays of textures: {e}")))? {
+        input = w;
+        arrays = a;
+        gap_fills.push("texture_arrays");
+    }
     let mut splits = vec![];
     if let Some((w, s)) = spirv_pass::split_combined(&input, sampler_offset)
         .map_err(|e| unsupported(format!("combined image sampler: {e}")))?
     {
         input = w;
         splits = s;
+    }
+    if let Some(path) = std::env::var_os("TOONFLECT_NATIVE_DUMP_NAGA_INPUT") {
+        // debugging the passes: the words naga reads (spirv-dis them)
+        let _ = std::fs::write(path, spirv_info::bytes_from_words(&input));
     }
     let (spec_constants, keepable) = spirv_pass::spec_constants(&input).map_err(ParseFailure::from)?;
     let fold = |w: &[u32]| -> Result<Vec<u32>, ParseFailure> {
@@ -196,6 +213,7 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
             spv: spirv_info::scan(words),
             baked: None,
             splits: vec![],
+        arrays: vec![],
             spec_constants: vec![],
             spec_folded: true,
             gap_fills: vec![],
@@ -210,6 +228,7 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         .collect();
     parsed.spec_folded = folded;
     parsed.splits = splits;
+    parsed.arrays = arrays;
     parsed.gap_fills = gap_fills;
     Ok(parsed)
 }
