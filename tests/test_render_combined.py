@@ -5,8 +5,9 @@ GLSL ES), a push constant block (Vulkan push constants, WGSL var<immediate> on w
 Dawn, a plain uniform on GLES) inverse() (the HLSL writer's gap fill, rendered on
 vulkan-hlsl) and struct-typed varyings (flattened for naga's targets), each bit-exact with the pixels computed in the fixture
 (tests/fixtures/combined/scene.py), so equal to the reference too; and an array of combined
-samplers (one variable per element for naga's targets, SPIR-V a descriptor array) and signed
-modulo (exact integer operations for naga's targets)."""
+samplers (one variable per element for naga's targets, SPIR-V a descriptor array), signed
+modulo (exact integer operations for naga's targets) and input attachments (SPIR-V: the
+subpass's inputs; naga's targets: textures fetched at the fragment)."""
 from __future__ import annotations
 
 import importlib.util
@@ -26,7 +27,7 @@ if not hasattr(scene, "build"):
 from toonflect_harness import runtimes  # noqa: E402  (scene.py puts harness/ on sys.path)
 from toonflect_harness.result import ExecutorError  # noqa: E402
 
-SCRIPTS = ("combined", "cube", "push", "inverse", "varyings", "arrays", "modulo")
+SCRIPTS = ("combined", "cube", "push", "inverse", "varyings", "arrays", "modulo", "subpass")
 
 
 @pytest.fixture(scope="module")
@@ -56,6 +57,9 @@ def test_bit_exact_with_the_computed_pixels(built, name, rt_name, tmp_path):
     kinds = [b["kind"] for b in prepared["frames"][0]["passes"][0]["draws"][0]["bindings"]]
     if name in ("combined", "cube"):   # SPIR-V binds the combined sampler, every other target the split
         assert kinds == (["combined_image_sampler"] if rt_name == "vulkan-spirv" else ["texture", "sampler"])
+    if name == "subpass":   # SPIR-V: input attachments of the pass; the others: textures
+        assert kinds == (["input_attachment"] * 2 if rt_name == "vulkan-spirv" else ["texture"] * 2)
+        assert ("inputs" in prepared["frames"][0]["passes"][0]) == (rt_name == "vulkan-spirv")
     if name == "arrays":    # SPIR-V: the array's 3 elements at binding 0; the others: each element's own
         bs = [b for b in prepared["frames"][0]["passes"][0]["draws"][0]["bindings"] if b["kind"] != "uniform_buffer"]
         if rt_name == "vulkan-spirv":
@@ -86,6 +90,7 @@ def test_the_manifest_says_what_each_target_made_of_them(built):
     assert (arr["name"], arr["size"], [e["binding"] for e in arr["elements"]]) == ("texs", 3, [0, 2, 3])
     assert all("texture_arrays" in m["arrays.frag"]["targets"][t]["gap_fills"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
     assert all(m["modulo.frag"]["targets"][t]["gap_fills"] == ["signed_modulo"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
+    assert all(m["subpass.frag"]["targets"][t]["gap_fills"] == ["subpass_input"] for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"))
 
 
 def test_an_array_element_missing_from_the_draw_is_a_located_error(built, tmp_path):
@@ -100,6 +105,33 @@ def test_an_array_element_missing_from_the_draw_is_a_located_error(built, tmp_pa
             (lambda bs: bs[1].update(array_element=0), r"set 0 binding 0 element 0 is bound twice")):
         script = json.loads(json.dumps(b["script"]))
         change(script["frames"][0]["passes"][0]["draws"][0]["bindings"])
+        out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad")
+        with pytest.raises(ExecutorError, match=pattern):
+            rt.module().execute(out)
+
+
+def test_input_attachments_that_do_not_match_the_pass_are_located_errors(built, tmp_path):
+    rt = runtimes.RUNTIMES["vulkan-spirv"]
+    ok, why = rt.available()
+    if not ok:
+        pytest.skip(why)
+    b = built["subpass"]
+
+    def swap(s):
+        p = s["frames"][0]["passes"][0]
+        p["inputs"] = p["inputs"][::-1]
+
+    def drop(s):
+        s["frames"][0]["passes"][0]["inputs"].pop()
+
+    def not_sampled(s):
+        s["textures"]["light"]["sampled"] = False
+    for change, pattern in (
+            (swap, r"binding 0 \(set 0, binding 0\): the shader reads input_attachment_index 0 there; 'albedo' is the pass's input 1"),
+            (drop, r"binding 1 \(set 0, binding 1\): texture 'light' is not one of the pass's inputs \['albedo'\]"),
+            (not_sampled, r"input 1: texture 'light' is not declared \"sampled\": true")):
+        script = json.loads(json.dumps(b["script"]))
+        change(script)
         out = runtimes.prepare(rt, script, b["dir"], tmp_path / "bad")
         with pytest.raises(ExecutorError, match=pattern):
             rt.module().execute(out)

@@ -169,6 +169,8 @@ BINDING_KINDS = {
     "sampler": ("VK_DESCRIPTOR_TYPE_SAMPLER", "samplers", None),
     # a texture and its "sampler" in one descriptor (GLSL sampler2D & co.)
     "combined_image_sampler": ("VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER", "textures", "sampled"),
+    # one of the render pass's "inputs" (GLSL subpassInput), read at the fragment's position
+    "input_attachment": ("VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT", "textures", "sampled"),
 }
 
 # Device features a shader may need; each is enabled when the device has it.
@@ -214,6 +216,8 @@ class _PipelineInfo:
     bindings: dict = field(default_factory=dict)   # (set, binding) -> kind, from the draws
     shader_uses: dict = field(default_factory=dict)  # (set, binding) -> (kind, module key)
     array_sizes: dict = field(default_factory=dict)  # (set, binding) -> descriptor count, > 1 only
+    input_index: dict = field(default_factory=dict)  # (set, binding) -> input_attachment_index
+    inputs: tuple | None = None                    # formats of its render pass's inputs
     used_by: str = ""                              # first draw/dispatch using it (messages)
 
 
@@ -255,6 +259,7 @@ class _Script:
         self.spirv: dict = {}                 # module key -> (code, _Spirv)
         self._check_pipelines()
         self.max_passes = 0
+        self.input_textures: set = set()      # textures some render pass reads as an input
         for fi, frame in enumerate(self.frames):
             self._check_frame(fi, frame)
         self._descriptor_budget()
@@ -417,6 +422,25 @@ class _Script:
             if not self.textures[n].get("render_target"):
                 raise ExecutorError(f"{where}: texture {n!r} is attached but not declared "
                                     "\"render_target\": true")
+        inputs = p.get("inputs", [])
+        if not isinstance(inputs, list):
+            raise ExecutorError(f"{where}: inputs must be a list of {{\"texture\": name}}")
+        for ii, inp in enumerate(inputs):
+            iwhere = f"{where} input {ii}"
+            t = self.lookup("textures", inp.get("texture") if isinstance(inp, dict) else None, iwhere)
+            if TEXTURE_FORMATS[t["format"]].kind == "depth":
+                raise ExecutorError(f"{iwhere}: texture {inp['texture']!r} is a depth texture")
+            if inp["texture"] in names:
+                raise ExecutorError(f"{iwhere}: texture {inp['texture']!r} is also an attachment")
+            if not t.get("sampled"):
+                raise ExecutorError(f"{iwhere}: texture {inp['texture']!r} is not declared "
+                                    "\"sampled\": true (naga's targets sample it)")
+            if (t["width"], t["height"]) not in sizes:
+                raise ExecutorError(f"{iwhere}: texture {inp['texture']!r} is "
+                                    f"{t['width']}x{t['height']}, the attachments {sorted(sizes)}")
+            self.input_textures.add(inp["texture"])
+        if len({i["texture"] for i in inputs}) != len(inputs):
+            raise ExecutorError(f"{where}: a texture is an input twice")
         return names
 
     def _check_work_item(self, where, p, item, compute, attachments) -> _PipelineInfo:
@@ -451,6 +475,16 @@ class _Script:
             res = self.lookup(table, b.get("resource"), bwhere)
             if kind == "combined_image_sampler":
                 self.lookup("samplers", b.get("sampler"), f"{bwhere} sampler")
+            if kind == "input_attachment":
+                inputs = [i["texture"] for i in p.get("inputs", [])]
+                if compute or b.get("resource") not in inputs:
+                    raise ExecutorError(f"{bwhere}: texture {b.get('resource')!r} is not one of "
+                                        f"the pass's inputs {inputs}")
+                idx = pipe.input_index.get((b["set"], b["binding"]))
+                if idx is not None and inputs.index(b["resource"]) != idx:
+                    raise ExecutorError(f"{bwhere}: the shader reads input_attachment_index "
+                                        f"{idx} there; {b['resource']!r} is the pass's input "
+                                        f"{inputs.index(b['resource'])}")
             if table == "buffers" and need not in self.buffer_usages(b["resource"]):
                 raise ExecutorError(f"{bwhere}: buffer {b['resource']!r} lacks usage {need!r}")
             if table == "textures":
@@ -475,6 +509,13 @@ class _Script:
             if pipe.bindings.setdefault(key, kind) != kind:
                 raise ExecutorError(f"{bwhere}: pipeline {pname!r} has set {key[0]} binding "
                                     f"{key[1]} as {pipe.bindings[key]} elsewhere, here {kind}")
+        if not compute:
+            formats = tuple(self.textures[i["texture"]]["format"] for i in p.get("inputs", []))
+            if pipe.inputs is None:
+                pipe.inputs = formats
+            elif pipe.inputs != formats:
+                raise ExecutorError(f"{where}: pipeline {pname!r} is used in passes with "
+                                    f"different inputs ({list(pipe.inputs)} and {list(formats)})")
         for key, (kind, module) in sorted(pipe.shader_uses.items()):
             missing = sorted(set(range(pipe.array_sizes.get(key, 1))) - elements.get(key, set()))
             if bound.get(key) == kind and missing:
@@ -602,6 +643,8 @@ class _Script:
             if kind not in BINDING_KINDS:
                 raise ExecutorError(f"{where}: set {binding[0]} binding {binding[1]} is a "
                                     f"{kind}, which FrameScripts do not support")
+            if binding in module.input_index:
+                pipe.input_index[binding] = module.input_index[binding]
             n = module.array_sizes.get(binding, 1)
             if pipe.array_sizes.setdefault(binding, n) != n:
                 raise ExecutorError(f"pipeline {pipe.name!r}: set {binding[0]} binding "
@@ -706,6 +749,7 @@ class _Spirv:
             for key, ids in interfaces.items()}
         self.resources = {}                # variable id -> ((set, binding), kind)
         self.array_sizes = {}              # (set, binding) -> element count of an array
+        self.input_index = {}              # (set, binding) -> InputAttachmentIndex
         for var, (ptr, storage) in variables.items():
             deco = decorations.get(var, {})
             if storage == 9:                                       # PushConstant
@@ -717,6 +761,8 @@ class _Spirv:
                 t = types.get(pointee)
                 if t is not None and t[0] & 0xFFFF == 28 and t[3] in constants:  # OpTypeArray
                     self.array_sizes[(deco[34], deco[33])] = constants[t[3]]
+                if 43 in deco:                                     # InputAttachmentIndex
+                    self.input_index[(deco[34], deco[33])] = deco[43]
 
     @staticmethod
     def _kind(type_id, storage, types, decorations) -> str:
@@ -725,6 +771,8 @@ class _Spirv:
             t = types.get(t[2])
         op = t[0] & 0xFFFF if t is not None else None
         if op == 25:                                               # OpTypeImage
+            if t[3] == 6:                                          # Dim SubpassData
+                return "input_attachment"
             return "storage_texture" if t[7] == 2 else "texture"
         if op == 26:
             return "sampler"
@@ -1104,6 +1152,8 @@ class _VulkanRun:
         if desc.get("sampled"):
             usage |= vk.VK_IMAGE_USAGE_SAMPLED_BIT
             need_features |= vk.VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT
+        if name in self.s.input_textures:
+            usage |= vk.VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT
         if desc.get("storage"):
             usage |= vk.VK_IMAGE_USAGE_STORAGE_BIT
             need_features |= vk.VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT
@@ -1359,10 +1409,12 @@ class _VulkanRun:
         self.modules[key] = (module, entry)
         return self.modules[key]
 
-    def render_pass(self, colors: tuple, depth):
-        """colors: ((VkFormat, clear?), ...); depth: (VkFormat, clear?) or None. Attachments
-        stay in their attachment layout; barriers outside the pass do every transition."""
-        key = (colors, depth)
+    def render_pass(self, colors: tuple, depth, inputs: tuple = ()):
+        """colors: ((VkFormat, clear?), ...); depth: (VkFormat, clear?) or None; inputs:
+        (VkFormat, ...) of the input attachments, after the others, loaded and kept in
+        SHADER_READ_ONLY_OPTIMAL. Attachments stay in their attachment layout; barriers
+        outside the pass do every transition."""
+        key = (colors, depth, inputs)
         if key in self.render_passes:
             return self.render_passes[key]
         color_layout = vk.VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL
@@ -1371,6 +1423,8 @@ class _VulkanRun:
         described = [(fmt, clear, color_layout) for fmt, clear in colors]
         if depth:
             described.append((depth[0], depth[1], depth_layout))
+        input_layout = vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+        described += [(fmt, False, input_layout) for fmt in inputs]
         for fmt, clear, layout in described:
             attachments.append(vk.VkAttachmentDescription(
                 format=fmt, samples=vk.VK_SAMPLE_COUNT_1_BIT,
@@ -1383,8 +1437,12 @@ class _VulkanRun:
             color_refs.append(vk.VkAttachmentReference(attachment=i, layout=color_layout))
         depth_ref = (vk.VkAttachmentReference(attachment=len(colors), layout=depth_layout)
                      if depth else None)
+        first_input = len(colors) + (1 if depth else 0)
+        input_refs = [vk.VkAttachmentReference(attachment=first_input + k, layout=input_layout)
+                      for k in range(len(inputs))]
         subpass = vk.VkSubpassDescription(pipelineBindPoint=vk.VK_PIPELINE_BIND_POINT_GRAPHICS,
                                           pColorAttachments=color_refs or None,
+                                          pInputAttachments=input_refs or None,
                                           pDepthStencilAttachment=depth_ref)
         subpasses = [subpass]
         info = vk.VkRenderPassCreateInfo(pAttachments=attachments, pSubpasses=subpasses)
@@ -1423,7 +1481,9 @@ class _VulkanRun:
         for set_index in range(1 + max((s for s, _ in info.bindings), default=-1)):
             bindings = [vk.VkDescriptorSetLayoutBinding(
                 binding=b, descriptorType=getattr(vk, BINDING_KINDS[kind][0]),
-                descriptorCount=info.array_sizes.get((s, b), 1), stageFlags=stage_flags)
+                descriptorCount=info.array_sizes.get((s, b), 1),
+                stageFlags=(vk.VK_SHADER_STAGE_FRAGMENT_BIT if kind == "input_attachment"
+                            else stage_flags))
                 for (s, b), kind in sorted(info.bindings.items()) if s == set_index]
             layout_info = vk.VkDescriptorSetLayoutCreateInfo(pBindings=bindings or None)
             layouts.append(self.own(self._destroyer(vk.vkDestroyDescriptorSetLayout),
@@ -1490,7 +1550,8 @@ class _VulkanRun:
             pDynamicStates=[vk.VK_DYNAMIC_STATE_VIEWPORT, vk.VK_DYNAMIC_STATE_SCISSOR])
         render_pass = self.render_pass(
             tuple((TEXTURE_FORMATS[c["format"]].vk, False) for c in d.get("color", [])),
-            (TEXTURE_FORMATS[depth.get("format", "depth32float")].vk, False) if depth else None)
+            (TEXTURE_FORMATS[depth.get("format", "depth32float")].vk, False) if depth else None,
+            tuple(TEXTURE_FORMATS[f].vk for f in pipe.info.inputs or ()))
         info = vk.VkGraphicsPipelineCreateInfo(
             pStages=stages, pVertexInputState=vertex_input, pInputAssemblyState=input_assembly,
             pViewportState=viewport, pRasterizationState=raster, pMultisampleState=multisample,
@@ -1593,9 +1654,15 @@ class _VulkanRun:
         depth = p.get("depth")
         depth = (self.textures[depth["texture"]], depth.get("clear")) if depth else None
         draws = [(d, self.pipelines[d["pipeline"]]) for d in p.get("draws", [])]
+        inputs = [self.textures[i["texture"]] for i in p.get("inputs", [])]
 
         # Barriers: attachments into attachment layouts, bound resources into theirs.
-        uses = []
+        # (an input's load op reads it as a colour attachment too)
+        uses = [(tex, _Use(vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                           vk.VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT
+                           | vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           vk.VK_ACCESS_INPUT_ATTACHMENT_READ_BIT
+                           | vk.VK_ACCESS_COLOR_ATTACHMENT_READ_BIT, False)) for tex in inputs]
         for tex, _clear in colors:
             uses.append((tex, _Use(vk.VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                                    vk.VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -1621,10 +1688,11 @@ class _VulkanRun:
         self.timestamp_start(cmd, pi)
 
         # Render pass + framebuffer for this combination of attachments and load ops.
-        attached = colors + ([depth] if depth else [])
+        attached = colors + ([depth] if depth else []) + [(t, None) for t in inputs]
         render_pass = self.render_pass(
             tuple((t.fmt.vk, c is not None) for t, c in colors),
-            (depth[0].fmt.vk, depth[1] is not None) if depth else None)
+            (depth[0].fmt.vk, depth[1] is not None) if depth else None,
+            tuple(t.fmt.vk for t in inputs))
         width, height = attached[0][0].width, attached[0][0].height
         fb_key = (render_pass, tuple(t.name for t, _ in attached))
         if fb_key not in self.framebuffers:
@@ -1709,8 +1777,8 @@ class _VulkanRun:
                                                 imageLayout=vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
                 write["pImageInfo"] = [info]
             else:
-                layout = (vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL if kind == "texture"
-                          else vk.VK_IMAGE_LAYOUT_GENERAL)
+                layout = (vk.VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                          if kind in ("texture", "input_attachment") else vk.VK_IMAGE_LAYOUT_GENERAL)
                 info = vk.VkDescriptorImageInfo(imageView=self.textures[res].view,
                                                 imageLayout=layout)
                 write["pImageInfo"] = [info]

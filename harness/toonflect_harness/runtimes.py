@@ -13,8 +13,9 @@
 
 `prepare(runtime, script_dir, out_dir)` writes the FrameScript that runtime executes: the
 same resources and passes, with each shader module reduced to that runtime's entry, and
-each `combined_image_sampler` binding split into the texture and sampler bindings the
-non-SPIR-V targets have (`split_combined`). For the
+each binding as the non-SPIR-V targets have it (`naga_bindings`: a combined image sampler
+split into texture and sampler, an input attachment a texture, an array element at its own
+binding; the passes' `inputs` dropped). For the
 two round trips (vulkan-wgsl, vulkan-hlsl) the SPIR-V is made here, through the native
 compiler, with the rewrites docs/targets/hlsl.md lists applied on the way in only.
 """
@@ -88,7 +89,9 @@ def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=Non
                 if d.get("push_constants"):
                     d["push_constants"] = str((script_dir / d["push_constants"]).resolve())
                 if rt.target != "spirv":
-                    d["bindings"] = split_combined(d.get("bindings", []))
+                    d["bindings"] = naga_bindings(d.get("bindings", []))
+            if rt.target != "spirv":
+                p.pop("inputs", None)        # input attachments: textures there (the gap fill)
     todo = []
     for key, mod in s["shader_modules"].items():
         entry = mod.get(rt.target)
@@ -105,8 +108,10 @@ def prepare(rt: Runtime, script: dict, script_dir: Path, out_dir: Path, pool=Non
     return out_dir
 
 
-def split_combined(bindings: list) -> list:
-    """The bindings as every target but SPIR-V has them. A `combined_image_sampler`: the
+def naga_bindings(bindings: list) -> list:
+    """The bindings as every target but SPIR-V has them (toonflect compile's passes for
+    naga). An `input_attachment`: a `texture` at its set/binding, read with a texel fetch at
+    the fragment (the subpass_input gap fill). A `combined_image_sampler`: the
     texture at its set/binding and the sampler at `sampler_binding` (toonflect compile's
     split; GLSL ES executors combine the two again through the module's samplers table).
     An element of an array (`array_element`): at its own `element_binding` (toonflect
@@ -116,6 +121,8 @@ def split_combined(bindings: list) -> list:
         if "array_element" in b:
             b = {k: v for k, v in b.items() if k not in ("array_element", "element_binding")} | \
                 {"binding": b.get("element_binding", b["binding"])}
+        if b.get("kind") == "input_attachment":
+            b = dict(b, kind="texture")
         if b.get("kind") != "combined_image_sampler":
             out.append(b)
             continue
