@@ -153,8 +153,29 @@ def test_arrays_of_textures_are_one_variable_per_element_on_naga_targets(tmp_pat
     # the shipped SPIR-V keeps the arrays
     spv = subprocess.run(["spirv-dis", tmp_path / "out" / "spirv" / "arrays.frag.spv"], capture_output=True, text=True).stdout
     assert "%_arr_" in spv and "element_switch" not in spv
+    # what the pass does not do is unsupported on naga's targets, named
+    _tree(tmp_path, {"bad/atomic.comp": ATOMIC_ARRAY, "bad/whole.frag": WHOLE_ARRAY})
+    p = _compile(tmp_path, tmp_path / "bad", "--json", check=1)
+    r = json.loads(p.stdout)["stages"]
+    for stage, reason in (("atomic.comp", "a dynamically indexed element of an array of textures used by an image atomic (OpImageTexelPointer)"),
+                          ("whole.frag", "the whole array of textures 't' passed to a function (pass an element)")):
+        assert r[stage]["targets"]["spirv"]["status"] == "ok"
+        for t in ("wgsl", "hlsl", "glsl310es"):
+            assert r[stage]["targets"][t]["reason"].startswith(f"{t}: arrays of textures: {reason}"), r[stage]["targets"][t]
 
 
+ATOMIC_ARRAY = """#version 450
+layout(local_size_x = 8) in;
+layout(set = 0, binding = 0, r32ui) uniform uimage2D counters[2];
+layout(set = 0, binding = 1) uniform U { int which; } u;
+void main() { imageAtomicAdd(counters[u.which], ivec2(0), 1u); }
+"""
+WHOLE_ARRAY = """#version 450
+layout(set = 0, binding = 0) uniform sampler2D t[2];
+layout(location = 0) out vec4 o;
+vec4 f(sampler2D s[2]) { return texture(s[1], vec2(0.5)); }
+void main() { o = f(t); }
+"""
 MODULO = """#version 450
 layout(set = 0, binding = 0) uniform U { ivec4 a; ivec4 b; } u;
 layout(location = 0) out vec4 o;

@@ -54,6 +54,7 @@ const OP_FUNCTION_END: u32 = 56;
 const OP_FUNCTION_CALL: u32 = 57;
 const OP_VARIABLE: u32 = 59;
 const OP_LOAD: u32 = 61;
+const OP_IMAGE_TEXEL_POINTER: u32 = 60;
 const OP_ACCESS_CHAIN: u32 = 65;
 const OP_IN_BOUNDS_ACCESS_CHAIN: u32 = 66;
 const OP_DECORATE: u32 = 71;
@@ -626,9 +627,10 @@ pub fn scalarize(words: &[u32]) -> Result<Option<(Vec<u32>, Vec<ArrayInfo>)>, St
                 }
                 continue;
             }
-            OP_LOAD if alias.contains_key(&i[3]) => {
+            OP_LOAD | OP_IMAGE_TEXEL_POINTER if alias.contains_key(&i[3]) => {
                 let mut l = i.clone();
                 l[3] = alias[&i[3]];
+                defs.insert(i[2], l.clone()); // a load of the element variable: done again in a switch
                 body.push(l);
                 continue;
             }
@@ -649,6 +651,9 @@ pub fn scalarize(words: &[u32]) -> Result<Option<(Vec<u32>, Vec<ArrayInfo>)>, St
                 continue;
             }
             OP_FUNCTION_CALL => {
+                if let Some(a) = i[4..].iter().find_map(|w| pass.arrays.get(w)) {
+                    return Err(format!("the whole array of textures '{}' passed to a function (pass an element)", a.name));
+                }
                 let mut c = i.clone();
                 for w in c.iter_mut().skip(4) {
                     if let Some(v) = alias.get(w) {
@@ -685,9 +690,16 @@ pub fn scalarize(words: &[u32]) -> Result<Option<(Vec<u32>, Vec<ArrayInfo>)>, St
             if let Some(w) = i.iter().skip(from).find(|w| pass.arrays.contains_key(w) || alias.contains_key(w) || dyns.contains_key(w)) {
                 let what = match pass.arrays.get(w) {
                     Some(a) => format!("the whole array of textures '{}'", a.name),
-                    None => "an element of an array of textures".to_string(),
+                    None if alias.contains_key(w) => "an element of an array of textures".to_string(),
+                    None => "a dynamically indexed element of an array of textures".to_string(),
                 };
-                return Err(format!("{what} used by SPIR-V opcode {o} (only indexing it and using the element is supported)"));
+                let by = match o {
+                    OP_IMAGE_TEXEL_POINTER => "an image atomic (OpImageTexelPointer)".to_string(),
+                    62 | 63 | 64 | 83 => "a copy or store".to_string(),
+                    OP_PHI => "a phi (a value chosen by control flow)".to_string(),
+                    _ => format!("SPIR-V opcode {o}"),
+                };
+                return Err(format!("{what} used by {by} (only indexing it and using the element is supported)"));
             }
         }
         body.push(i.clone());
