@@ -1,11 +1,13 @@
 """tests/corpus/: 71 stages in the styles engines write, through `toonflect compile`: no
 pair is an error, and every pair that is not ok is "unsupported" with the reason expected
 here; the gap fills (inverse for HLSL, input attachments, struct varyings and arrays of
-textures for naga's targets) are in the manifest. The table in the docs (bench/corpus_table.py) is current."""
+textures for naga's targets) are in the manifest; what naga read after the passes on its
+input is valid SPIR-V. The table in the docs (bench/corpus_table.py) is current."""
 from __future__ import annotations
 
 import json
 import re
+import subprocess
 from pathlib import Path
 
 from conftest import ROOT, toonflect
@@ -26,8 +28,10 @@ NAGA_TARGETS = ("wgsl", "hlsl", "glsl300es", "glsl310es")
 
 
 def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
+    dump = tmp_path / "naga_input"
+    dump.mkdir()
     p = toonflect("compile", CORPUS, "--out", tmp_path / "out", "--json", "--require", "spirv",
-                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c")}, check=0)
+                  env={"TOONFLECT_CACHE_DIR": str(tmp_path / "c"), "TOONFLECT_NATIVE_DUMP_NAGA_INPUT": str(dump)}, check=0)
     rep = json.loads(p.stdout)
     assert len(rep["stages"]) >= 60
     assert [s["path"].endswith("misc/smoke.geom") for s in rep["skipped"]] == [True]
@@ -40,6 +44,12 @@ def test_corpus_every_failure_is_unsupported_with_its_reason(tmp_path):
     assert set(got) == set(EXPECTED), sorted(set(got) ^ set(EXPECTED))
     for k, pattern in EXPECTED.items():
         assert re.search(pattern, got[k]), (k, got[k])
+    # what naga read, after every pass on its input (gap fills, splits, folds), is valid SPIR-V
+    modules = sorted(dump.glob("*.spv"))
+    assert len(modules) >= len(rep["stages"])
+    for spv in modules:
+        v = subprocess.run(["spirv-val", "--target-env", "vulkan1.1", spv], capture_output=True, text=True)
+        assert v.returncode == 0, (spv.name, v.stdout + v.stderr)
     c = rep["counts"]
     assert (c["ok"], c["unsupported"], c["error"]) == (339, 16, 0)
     assert c["ok"] / sum(c.values()) >= 0.95

@@ -1,13 +1,18 @@
-"""The render proof of what `toonflect compile` changes in a program (issue 8), on all 7
-runtimes: combined image samplers, 2D and cube (split into texture + sampler for every
-target but SPIR-V; the cube a FrameScript "cube" texture), a specialization constant at its default (WGSL override, folded for HLSL and
-GLSL ES), a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and
-Dawn, a plain uniform on GLES) inverse() (the HLSL writer's gap fill, rendered on
-vulkan-hlsl) and struct-typed varyings (flattened for naga's targets), each bit-exact with the pixels computed in the fixture
-(tests/fixtures/combined/scene.py), so equal to the reference too; and an array of combined
-samplers (one variable per element for naga's targets, SPIR-V a descriptor array), signed
-modulo (exact integer operations for naga's targets) and input attachments (SPIR-V: the
-subpass's inputs; naga's targets: textures fetched at the fragment)."""
+"""The render proof of what `toonflect compile` changes in a program (issue 8), on all 9
+runtimes (every one in runtimes.RUNTIMES, the browsers included), each bit-exact with the
+pixels computed in the fixture (tests/fixtures/combined/scene.py), so equal to the
+reference too:
+- combined image samplers, 2D and cube (split into texture + sampler for every target but
+  SPIR-V; the cube a FrameScript "cube" texture);
+- a specialization constant at its default (WGSL override, folded for HLSL and GLSL ES);
+- a push constant block (Vulkan push constants, WGSL var<immediate> on wgpu and Dawn, a
+  plain uniform on GLES);
+- the gap fills: inverse() (naga's HLSL writer, rendered on vulkan-hlsl), struct-typed
+  varyings, an array of combined samplers (one variable per element for naga's targets,
+  a descriptor array on SPIR-V), signed modulo (integer operations for naga's targets) and
+  input attachments (the subpass's inputs on SPIR-V, textures fetched at the fragment on
+  naga's targets).
+"""
 from __future__ import annotations
 
 import importlib.util

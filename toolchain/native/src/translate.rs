@@ -166,7 +166,13 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         splits = s;
     }
     if let Some(path) = std::env::var_os("TOONFLECT_NATIVE_DUMP_NAGA_INPUT") {
-        // debugging the passes: the words naga reads (spirv-dis them)
+        // checking the passes: the words naga reads (spirv-val / spirv-dis them); into a
+        // folder, one file per module named by an FNV-1a hash of glslang's words
+        let mut path = std::path::PathBuf::from(path);
+        if path.is_dir() {
+            let h = words.iter().fold(0xcbf29ce484222325u64, |h, w| (h ^ *w as u64).wrapping_mul(0x100000001b3));
+            path.push(format!("{h:016x}.spv"));
+        }
         let _ = std::fs::write(path, spirv_info::bytes_from_words(&input));
     }
     let (spec_constants, keepable) = spirv_pass::spec_constants(&input).map_err(ParseFailure::from)?;
