@@ -176,6 +176,33 @@ layout(location = 0) out vec4 o;
 vec4 f(sampler2D s[2]) { return texture(s[1], vec2(0.5)); }
 void main() { o = f(t); }
 """
+LAYERS_XY = """#version 450
+layout(set = 0, binding = 0) uniform sampler2DArray layers;
+layout(location = 0) out vec4 o;
+void main() { o = texelFetch(layers, ivec3(1), 0) + vec4(textureSize(layers, 0).xy, 0.0, 0.0); }
+"""
+LAYERS_Z = """#version 450
+layout(set = 0, binding = 0) uniform sampler2DArray layers;
+layout(location = 0) out vec4 o;
+void main() { o = vec4(float(textureSize(layers, 0).z)); }
+"""
+
+
+def test_arrayed_textures_fetch_and_size_and_the_layer_count_refused_by_name(tmp_path):
+    """naga 30's reader panics on texelFetch of a sampler2DArray in a stage without an ivec2
+    (the vector types it needs are declared for it), and drops the layer count of
+    textureSize on arrayed textures: .xy compile everywhere, .z is unsupported, named."""
+    _tree(tmp_path, {"a/xy.frag": LAYERS_XY, "a/z.frag": LAYERS_Z})
+    p = _compile(tmp_path, tmp_path / "a", "--json", check=1)
+    r = json.loads(p.stdout)["stages"]
+    assert {t: v["status"] for t, v in r["xy.frag"]["targets"].items()} == dict.fromkeys(r["xy.frag"]["targets"], "ok")
+    assert r["z.frag"]["targets"]["spirv"]["status"] == "ok"
+    for t in ("wgsl", "hlsl", "glsl300es", "glsl310es"):
+        assert r["z.frag"]["targets"][t]["reason"] == (
+            f"{t}: textureSize / imageSize of an arrayed texture used for its layer count (.z) or whole: "
+            "naga 30's SPIR-V reader drops the layer count (only .x and .y are read right)")
+
+
 MODULO = """#version 450
 layout(set = 0, binding = 0) uniform U { ivec4 a; ivec4 b; } u;
 layout(location = 0) out vec4 o;

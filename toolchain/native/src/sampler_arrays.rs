@@ -59,8 +59,10 @@ const OP_ACCESS_CHAIN: u32 = 65;
 const OP_IN_BOUNDS_ACCESS_CHAIN: u32 = 66;
 const OP_DECORATE: u32 = 71;
 const OP_DECORATION_GROUP: u32 = 73;
+const OP_VECTOR_SHUFFLE: u32 = 79;
 const OP_COMPOSITE_CONSTRUCT: u32 = 80;
 const OP_COPY_OBJECT: u32 = 83;
+const OP_BITCAST: u32 = 124;
 const OP_SAMPLED_IMAGE: u32 = 86;
 const OP_IMAGE: u32 = 100;
 const OP_I_EQUAL: u32 = 170;
@@ -183,7 +185,10 @@ struct Pass {
     types: Types,
     void: u32,
     int_width: HashMap<u32, u32>,
+    signed_int: HashSet<u32>,
     vector_size: HashMap<u32, u32>,
+    vector_of: HashMap<u32, u32>,     // vector type -> component type
+    arrayed: HashSet<u32>,            // arrayed image types
     globals: HashSet<u32>,
     uniform_constant_vars: HashSet<u32>,
     storage_class: HashMap<u32, u32>,
@@ -219,6 +224,20 @@ impl Pass {
             None => load[3],
         };
         matches!(self.storage_class.get(&base), Some(&(SC_UNIFORM | SC_PUSH_CONSTANT)))
+    }
+
+    /// The unsigned 32-bit type of the shape of `ty` when `ty` is a signed 32-bit integer
+    /// scalar or vector.
+    fn unsigned_of(&mut self, ty: u32) -> Option<u32> {
+        let comp = self.vector_of.get(&ty).copied().unwrap_or(ty);
+        if !self.signed_int.contains(&comp) || self.int_width.get(&comp) != Some(&32) {
+            return None;
+        }
+        let u = self.types.get(&mut self.bound, OP_TYPE_INT, &[32, 0]);
+        Some(match self.vector_size.get(&ty) {
+            Some(&n) => self.types.get(&mut self.bound, OP_TYPE_VECTOR, &[u, n]),
+            None => u,
+        })
     }
 
     /// An OpConstant of integer type `ty` with value `v` (an existing one, else a new one).
@@ -308,7 +327,23 @@ impl Pass {
             let (r, mask) = image_op(o).ok_or_else(|| format!("SPIR-V opcode {o}"))?;
             (r, ((if r { 3 } else { 1 })..u.len()).filter(|k| *k != mask).collect())
         };
-        let rt = if has_result { u[1] } else { self.void };
+        let mut rt = if has_result { u[1] } else { self.void };
+        // naga gives a size query u32 whatever SPIR-V says, so an OpPhi of the signed type
+        // would store a u32: query unsigned, then bitcast. For an arrayed image naga reads
+        // width and height only (check_arrayed_size_queries let only .x / .y be used): the
+        // function returns those two.
+        let unsigned_query = if matches!(o, 103 | 104 | 106 | 107) { self.unsigned_of(rt) } else { None };
+        let arrayed_query = unsigned_query.is_some()
+            && matches!(o, 103 | 104)
+            && d.chain.last().is_some_and(|c| self.arrayed.contains(&c[1]))
+            && self.vector_size.get(&rt) == Some(&3);
+        let mut query_xy = None;
+        if arrayed_query {
+            let comp = self.vector_of[&rt];
+            rt = self.types.get(&mut self.bound, OP_TYPE_VECTOR, &[comp, 2]);
+            let uint = self.types.get(&mut self.bound, OP_TYPE_INT, &[32, 0]);
+            query_xy = Some(self.types.get(&mut self.bound, OP_TYPE_VECTOR, &[uint, 2]));
+        }
         // operands of the chain (after its load) and of `u` that are neither the element
         // nor module-scope ids: parameters, or loads done again
         let mut params: Vec<u32> = Vec::new();
@@ -387,6 +422,17 @@ impl Pass {
             }
             if has_result {
                 u2[2] = ctx.fresh();
+                if let Some(query_ty) = unsigned_query {
+                    let mut q = u2[2];
+                    u2[1] = query_ty;
+                    ctx.f.push(u2.clone());
+                    if let Some(xy) = query_xy {
+                        let s = ctx.fresh();
+                        ctx.f.push(make(OP_VECTOR_SHUFFLE, &[xy, s, q, q, 0, 1]));
+                        q = s;
+                    }
+                    u2 = make(OP_BITCAST, &[rt, ctx.fresh(), q]);
+                }
                 phi.extend([u2[2], *case]);
             }
             ctx.f.push(u2);
@@ -425,7 +471,10 @@ pub fn scalarize(words: &[u32]) -> Result<Option<(Vec<u32>, Vec<ArrayInfo>)>, St
         types: Types::scan(&insts),
         void: 0,
         int_width: HashMap::new(),
+        signed_int: HashSet::new(),
         vector_size: HashMap::new(),
+        vector_of: HashMap::new(),
+        arrayed: HashSet::new(),
         globals: HashSet::new(),
         uniform_constant_vars: HashSet::new(),
         storage_class: HashMap::new(),
@@ -450,11 +499,18 @@ pub fn scalarize(words: &[u32]) -> Result<Option<(Vec<u32>, Vec<ArrayInfo>)>, St
             OP_TYPE_VOID => pass.void = i[1],
             OP_TYPE_INT => {
                 pass.int_width.insert(i[1], i[2]);
+                if i[3] == 1 {
+                    pass.signed_int.insert(i[1]);
+                }
             }
             OP_TYPE_VECTOR => {
                 pass.vector_size.insert(i[1], i[3]);
+                pass.vector_of.insert(i[1], i[2]);
             }
             OP_TYPE_IMAGE => {
+                if i.len() > 5 && i[5] == 1 {
+                    pass.arrayed.insert(i[1]);
+                }
                 opaque.insert(i[1], if i.len() > 8 && i[7] == 2 { "storage_texture" } else { "texture" });
             }
             OP_TYPE_SAMPLER => {

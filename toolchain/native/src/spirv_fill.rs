@@ -23,7 +23,11 @@
 //! - `exact_smod` writes every `OpSMod` (GLSL `%` on signed integers) as SPIR-V defines it,
 //!   from `OpSRem`: naga 30 reads it through floats (inexact above 2^24) and refuses its own
 //!   reading for vectors.
-//! All return `Ok(None)` when the module has nothing to fill, and are deterministic.
+//! - `declare_coordinate_types` declares the `vec2` / `vec3` types naga's reader looks up
+//!   for arrayed images' coordinates (it panics without them); it changes no program.
+//! - `check_arrayed_size_queries` refuses, naming it, a size query of an arrayed texture whose
+//!   layer count is read (naga 30 drops it).
+//! The fills return `Ok(None)` when the module has nothing to fill, and are deterministic.
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -425,6 +429,10 @@ pub fn flatten_io_structs(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
     Ok(Some(assemble(header, bound, &out)))
 }
 
+const OP_EXT_INST_: u32 = 12;
+const OP_IMAGE_: u32 = 100;
+const OP_IMAGE_QUERY_SIZE_LOD: u32 = 103;
+const OP_IMAGE_QUERY_SIZE: u32 = 104;
 const OP_S_NEGATE: u32 = 126;
 const OP_S_REM: u32 = 138;
 const OP_S_MOD: u32 = 139;
@@ -521,4 +529,97 @@ pub fn exact_smod(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
     out.extend(new_consts);
     out.extend(body);
     Ok(Some(assemble(header, bound, &out)))
+}
+
+/// The vector types naga 30's reader needs for arrayed images: splitting the layer off an
+/// arrayed image's coordinate it looks up `vec2` / `vec3` of the coordinate's scalar kind,
+/// and panics ("Required coordinate type should have been set up by `parse_type_image`!")
+/// when the module never declared it (`texelFetch` of a `sampler2DArray` in a stage with no
+/// `ivec2`). Declares the missing ones (unused types change no program); not a gap fill.
+pub fn declare_coordinate_types(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
+    let Ok((header, insts)) = parse(words) else { return Ok(None) };
+    let mut sizes: Vec<u32> = insts
+        .iter()
+        .filter(|i| op(i) == OP_TYPE_IMAGE && i.len() > 5 && i[5] == 1)
+        .filter_map(|i| match i[3] {
+            0 => None,             // 1D: a scalar coordinate
+            1 => Some(2),          // 2D
+            _ => Some(3),          // 3D, cube
+        })
+        .collect();
+    sizes.sort();
+    sizes.dedup();
+    if sizes.is_empty() {
+        return Ok(None);
+    }
+    let scalars: Vec<u32> = insts
+        .iter()
+        .filter(|i| matches!(op(i), OP_TYPE_INT | OP_TYPE_FLOAT) && i[2] == 32)
+        .map(|i| i[1])
+        .collect();
+    let mut bound = header[3];
+    let mut types = Types::scan(&insts);
+    for s in &scalars {
+        for n in &sizes {
+            types.get(&mut bound, OP_TYPE_VECTOR, &[*s, *n]);
+        }
+    }
+    if types.new.is_empty() {
+        return Ok(None);
+    }
+    let end = globals_end(&insts);
+    let mut out: Vec<Inst> = insts[..end].to_vec();
+    out.extend(std::mem::take(&mut types.new));
+    out.extend_from_slice(&insts[end..]);
+    Ok(Some(assemble(header, bound, &out)))
+}
+
+/// Refuses, naming it, what naga 30's reader gets wrong about size queries: for an arrayed
+/// image (`sampler2DArray`, `samplerCubeArray`, `image2DArray`) `OpImageQuerySize[Lod]`
+/// returns width, height and the layer count, and naga reads only width and height ("TODO:
+/// handle arrays and cubes" in its reader). Reading `.x` or `.y` of the result is right, so
+/// only a use of the layer count or of the whole vector is refused.
+pub fn check_arrayed_size_queries(words: &[u32]) -> Result<(), String> {
+    let Ok((_, insts)) = parse(words) else { return Ok(()) };
+    let arrayed: std::collections::HashSet<u32> = insts
+        .iter()
+        .filter(|i| op(i) == OP_TYPE_IMAGE && i.len() > 5 && i[5] == 1)
+        .map(|i| i[1])
+        .collect();
+    if arrayed.is_empty() {
+        return Ok(());
+    }
+    let mut value_type: HashMap<u32, u32> = HashMap::new();
+    let mut queries: Vec<u32> = Vec::new();
+    for i in &insts {
+        if i.len() >= 3 && matches!(op(i), OP_LOAD | OP_IMAGE_ | OP_COPY_OBJECT) {
+            value_type.insert(i[2], i[1]);
+        }
+        if matches!(op(i), OP_IMAGE_QUERY_SIZE_LOD | OP_IMAGE_QUERY_SIZE)
+            && value_type.get(&i[3]).is_some_and(|t| arrayed.contains(t))
+        {
+            queries.push(i[2]);
+        }
+    }
+    let body = &insts[globals_end(&insts)..];
+    for q in queries {
+        for i in body {
+            let ok = match op(i) {
+                OP_IMAGE_QUERY_SIZE_LOD | OP_IMAGE_QUERY_SIZE if i[2] == q => true, // itself
+                8 | 246 | 247 | 250 | 251 => true,                                 // literals
+                OP_EXT_INST_ => !i.iter().skip(5).any(|w| *w == q),
+                OP_COMPOSITE_EXTRACT if i[3] == q => i.len() == 5 && i[4] < 2,
+                OP_VECTOR_SHUFFLE if i[3] == q || i[4] == q => {
+                    // components of the query: 0..3 if it is the first vector, else 3..6
+                    let base = if i[3] == q { 0 } else { 3 };
+                    i[5..].iter().all(|c| *c == u32::MAX || !(base + 2..base + 3).contains(c))
+                }
+                _ => !i.iter().skip(1).any(|w| *w == q),
+            };
+            if !ok {
+                return Err("textureSize / imageSize of an arrayed texture used for its layer count (.z) or whole: naga 30's SPIR-V reader drops the layer count (only .x and .y are read right)".into());
+            }
+        }
+    }
+    Ok(())
 }

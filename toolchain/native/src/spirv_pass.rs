@@ -18,7 +18,9 @@
 //!   `local_size_x_id`), and the manifest records the folded values.
 //! - `spec_constants` lists the module's specialization constants (SpecId, name, type,
 //!   default) without changing it.
-//! Both passes are deterministic: the same input words give the same output words.
+//! - `order_globals` puts every module-scope declaration after what it uses (the passes add
+//!   and reuse declarations).
+//! All are deterministic: the same input words give the same output words.
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -651,4 +653,77 @@ pub fn fold_spec_constants(words: &[u32]) -> Result<Option<Vec<u32>>, String> {
     }
     let bound = header[3];
     Ok(Some(assemble(header, bound, &out)))
+}
+
+// ---------------------------------------------------------------------------------------
+// Order of the module-scope declarations
+
+/// Reorders the types, constants and global variables so that each comes after what it
+/// uses (a stable topological order: the original order wherever it is already valid).
+/// The passes add declarations and reuse existing ones; reusing a type that glslang
+/// declared late (a pointer first needed by a later access chain) in an earlier function
+/// type would otherwise leave a use before its definition. Deterministic.
+pub fn order_globals(words: &[u32]) -> Vec<u32> {
+    let Ok((header, insts)) = parse(words) else { return words.to_vec() };
+    let end = insts.iter().position(|i| op(i) == 54).unwrap_or(insts.len()); // OpFunction
+    let is_decl = |o: u32| (19..=39).contains(&o) || o == 322 || (41..=52).contains(&o) || o == 59 || o == 1;
+    let Some(start) = insts[..end].iter().position(|i| is_decl(op(i))) else { return words.to_vec() };
+    let section = &insts[start..end];
+    let result = |i: &Inst| -> Option<u32> {
+        let o = op(i);
+        if (19..=39).contains(&o) || o == 322 {
+            i.get(1).copied()
+        } else if is_decl(o) {
+            i.get(2).copied()
+        } else {
+            None
+        }
+    };
+    let def: HashMap<u32, usize> = section.iter().enumerate().filter_map(|(k, i)| result(i).map(|r| (r, k))).collect();
+    // 0: not placed, 1: being placed, 2: placed
+    let mut state = vec![0u8; section.len()];
+    let mut order: Vec<usize> = Vec::with_capacity(section.len());
+    fn place(k: usize, section: &[Inst], def: &HashMap<u32, usize>, state: &mut [u8], order: &mut Vec<usize>) {
+        if state[k] != 0 {
+            return;
+        }
+        state[k] = 1;
+        for w in uses_of(&section[k]) {
+            if let Some(&d) = def.get(&w) {
+                // a cycle (OpTypeForwardPointer) is left as it was
+                if state[d] == 0 {
+                    place(d, section, def, state, order);
+                }
+            }
+        }
+        state[k] = 2;
+        order.push(k);
+    }
+    for k in 0..section.len() {
+        place(k, section, &def, &mut state, &mut order);
+    }
+    if order.iter().enumerate().all(|(a, b)| a == *b) {
+        return words.to_vec();
+    }
+    let mut out: Vec<Inst> = insts[..start].to_vec();
+    out.extend(order.into_iter().map(|k| section[k].clone()));
+    out.extend_from_slice(&insts[end..]);
+    let bound = header[3];
+    assemble(header, bound, &out)
+}
+
+/// The ids a module-scope declaration refers to (not its literals).
+fn uses_of(i: &Inst) -> Vec<u32> {
+    let w = |r: std::ops::RangeFrom<usize>| i.get(r).map(|s| s.to_vec()).unwrap_or_default();
+    match op(i) {
+        23 | 24 | 25 | 27 | 29 => w(2..).into_iter().take(1).collect(), // vector, matrix, image, sampled image, runtime array
+        28 => w(2..).into_iter().take(2).collect(),                     // array: element, length
+        30 | 33 => w(2..),                                              // struct, function
+        32 => w(3..),                                                   // pointer: pointee
+        41 | 42 | 43 | 45 | 46 | 48 | 49 | 50 | 1 => w(1..).into_iter().take(1).collect(),
+        44 | 51 => [vec![i[1]], w(3..)].concat(),                       // composites
+        52 => [vec![i[1]], w(4..)].concat(),                            // OpSpecConstantOp
+        59 => [vec![i[1]], w(4..)].concat(),                            // variable, initializer
+        _ => vec![],
+    }
 }

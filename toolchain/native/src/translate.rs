@@ -148,6 +148,10 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         input = w;
         gap_fills.push("struct_varyings");
     }
+    crate::spirv_fill::check_arrayed_size_queries(&input).map_err(unsupported)?;
+    if let Some(w) = crate::spirv_fill::declare_coordinate_types(&input)? {
+        input = w;
+    }
     if let Some(w) = crate::spirv_fill::exact_smod(&input)? {
         input = w;
         gap_fills.push("signed_modulo");
@@ -164,6 +168,9 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
     {
         input = w;
         splits = s;
+    }
+    if !gap_fills.is_empty() || !splits.is_empty() || !arrays.is_empty() {
+        input = spirv_pass::order_globals(&input);
     }
     if let Some(path) = std::env::var_os("TOONFLECT_NATIVE_DUMP_NAGA_INPUT") {
         // checking the passes: the words naga reads (spirv-val / spirv-dis them); into a
