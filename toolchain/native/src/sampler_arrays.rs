@@ -18,7 +18,10 @@
 //!   A sample with implicit derivatives switches only when its index is loaded straight
 //!   from a uniform or push constant block (provably uniform for WGSL); with any other
 //!   index it is done on every element and the result `OpSelect`ed, where it stands (exact,
-//!   N samples instead of one).
+//!   N samples instead of one). A size query in a generated function asks for the unsigned
+//!   size and bitcasts it (naga types every size query u32), and for an arrayed texture
+//!   returns width and height only (naga reads no more: check_arrayed_size_queries lets
+//!   nothing else be used).
 //! - A use the pass does not handle (an array of arrays, the whole array loaded, copied or
 //!   passed to a function, two dynamically indexed arrays in one instruction, a 64-bit
 //!   index) is an error naming it, never a wrong module. Returns `Ok(None)` when the module

@@ -226,7 +226,7 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
             spv: spirv_info::scan(words),
             baked: None,
             splits: vec![],
-        arrays: vec![],
+            arrays: vec![],
             spec_constants: vec![],
             spec_folded: true,
             gap_fills: vec![],
