@@ -6,7 +6,8 @@
 //!   element by `sampler_arrays::scalarize` before) into a separate image and sampler, because naga 30's SPIR-V reader has no combined image
 //!   samplers ("invalid id"). The image keeps the variable's id, name, set and binding; the
 //!   sampler is a new variable `<name>_sampler` in the same set at binding
-//!   `binding + sampler_offset`. Each `OpLoad` of a combined sampler becomes a load of both
+//!   `binding + sampler_offset` (new types are declared where `order_globals` puts them).
+//!   Each `OpLoad` of a combined sampler becomes a load of both
 //!   and an `OpSampledImage` with the original result id, so every user of the value is
 //!   unchanged. A use the pass does not know (a copy, an array, a runtime array) is an
 //!   error naming the construct, never a wrong module.
@@ -18,8 +19,8 @@
 //!   `local_size_x_id`), and the manifest records the folded values.
 //! - `spec_constants` lists the module's specialization constants (SpecId, name, type,
 //!   default) without changing it.
-//! - `order_globals` puts every module-scope declaration after what it uses (the passes add
-//!   and reuse declarations).
+//! - `order_globals` puts every module-scope declaration after what it uses
+//!   (`split_combined` adds declarations and reuses glslang's, some declared late).
 //! All are deterministic: the same input words give the same output words.
 
 use std::collections::{BTreeMap, HashMap};
@@ -46,6 +47,7 @@ const OP_SPEC_CONSTANT_FALSE: u32 = 49;
 const OP_SPEC_CONSTANT: u32 = 50;
 const OP_SPEC_CONSTANT_COMPOSITE: u32 = 51;
 const OP_SPEC_CONSTANT_OP: u32 = 52;
+const OP_FUNCTION: u32 = 54;
 const OP_FUNCTION_PARAMETER: u32 = 55;
 const OP_FUNCTION_CALL: u32 = 57;
 const OP_VARIABLE: u32 = 59;
@@ -144,7 +146,7 @@ struct Splitter {
     pointers: HashMap<u32, (u32, u32)>,          // pointer type -> (storage class, pointee)
     pointer_of: HashMap<(u32, u32), u32>,        // (storage class, pointee) -> first pointer type
     sampler_type: Option<u32>,
-    new_types: Vec<(u32, Inst)>,                 // (insert after this id's definition, inst)
+    new_types: Vec<Inst>,                        // declared before the first function
 }
 
 impl Splitter {
@@ -163,27 +165,28 @@ impl Splitter {
         matches!(self.pointers.get(&t), Some((_, p)) if self.combined(*p))
     }
 
-    fn sampler(&mut self, after: u32) -> u32 {
+    /// The module's OpTypeSampler, declared if it has none.
+    fn sampler(&mut self) -> u32 {
         if let Some(s) = self.sampler_type {
             return s;
         }
-        let _ = after;
         let s = self.fresh();
+        self.new_types.push(make(OP_TYPE_SAMPLER, &[s]));
         self.sampler_type = Some(s);
         s
     }
 
     /// (image-side, sampler-side) type of a combined type.
     fn sides(&mut self, t: u32) -> (u32, u32) {
-        (self.sampled_image[&t], self.sampler(t))
+        (self.sampled_image[&t], self.sampler())
     }
 
-    fn pointer(&mut self, sc: u32, pointee: u32, after: u32) -> u32 {
+    fn pointer(&mut self, sc: u32, pointee: u32) -> u32 {
         if let Some(p) = self.pointer_of.get(&(sc, pointee)) {
             return *p;
         }
         let p = self.fresh();
-        self.new_types.push((after, make(OP_TYPE_POINTER, &[p, sc, pointee])));
+        self.new_types.push(make(OP_TYPE_POINTER, &[p, sc, pointee]));
         self.pointer_of.insert((sc, pointee), p);
         self.pointers.insert(p, (sc, pointee));
         p
@@ -193,9 +196,7 @@ impl Splitter {
     fn ptr_sides(&mut self, ptr: u32) -> (u32, u32) {
         let (sc, pointee) = self.pointers[&ptr];
         let (i, s) = self.sides(pointee);
-        // a sampler pointer depends on the sampler type only: it goes right after it, first
-        // among the types, before any function type that takes it
-        (self.pointer(sc, i, ptr), self.pointer(sc, s, s))
+        (self.pointer(sc, i), self.pointer(sc, s))
     }
 }
 
@@ -328,7 +329,7 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
                 let Some(&img) = sp.sampled_image.get(&ty) else {
                     return Err("a load of a combined image sampler as another type".into());
                 };
-                let smp = sp.sampler(ty);
+                let smp = sp.sampler();
                 let (li, ls) = (sp.fresh(), sp.fresh());
                 let mut a = make(OP_LOAD, &[img, li, inst[3]]);
                 a.extend_from_slice(&inst[4..]);
@@ -359,61 +360,17 @@ pub fn split_combined(words: &[u32], sampler_offset: u32) -> Result<Option<(Vec<
             }
         }
     }
-    // Place new types right after the definitions they derive from (before any later use):
-    // insert them after the instruction defining `after` (types precede their uses).
-    let mut pending: HashMap<u32, Vec<Inst>> = HashMap::new();
-    for (after, i) in std::mem::take(&mut sp.new_types) {
-        pending.entry(after).or_default().push(i);
+    // New types before the first function, names and decorations after the others;
+    // order_globals then puts every declaration after what it uses.
+    let end = out.iter().position(|i| op(i) == OP_FUNCTION).unwrap_or(out.len());
+    out.splice(end..end, std::mem::take(&mut sp.new_types));
+    let at = out.iter().rposition(|i| op(i) == OP_DECORATE || op(i) == 72).map(|p| p + 1)
+        .ok_or("no decorations in a module with combined samplers")?;
+    out.splice(at..at, extra_decor);
+    if let Some(n) = out.iter().rposition(|i| op(i) == OP_NAME).map(|p| p + 1) {
+        out.splice(n..n, extra_names);
     }
-    let mut placed: Vec<Inst> = Vec::with_capacity(out.len() + 32);
-    let mut last_name = None;
-    let mut last_decor = None;
-    for i in out {
-        let o = op(&i);
-        let def = match o {
-            OP_TYPE_SAMPLED_IMAGE | OP_TYPE_ARRAY | OP_TYPE_POINTER => Some(i[1]),
-            _ => None,
-        };
-        placed.push(i);
-        if o == OP_NAME {
-            last_name = Some(placed.len());
-        }
-        if o == OP_DECORATE || o == 72 {
-            last_decor = Some(placed.len());
-        }
-        if let Some(d) = def {
-            // a new type may itself be the `after` of others (arrays of arrays): drain
-            let mut queue = vec![d];
-            while let Some(d) = queue.pop() {
-                if let Some(list) = pending.remove(&d) {
-                    for n in list {
-                        queue.push(n[1]);
-                        placed.push(n);
-                    }
-                }
-            }
-        }
-    }
-    let smp = sp.sampler_type.expect("a sampler type was made");
-    let after_sampler = pending.remove(&smp).unwrap_or_default();
-    if !pending.is_empty() {
-        return Err("internal: split types without a place".into());
-    }
-    let at = last_decor.ok_or("no decorations in a module with combined samplers")?;
-    placed.splice(at..at, extra_decor);
-    if let Some(n) = last_name {
-        placed.splice(n..n, extra_names);
-    }
-    // One OpTypeSampler, first among the types (it has no operands, and the new types use
-    // it), followed by the pointers to it
-    let is_sampler_ptr = |i: &Inst| op(i) == OP_TYPE_POINTER && i[3] == smp;
-    let mut head = vec![make(OP_TYPE_SAMPLER, &[smp])];
-    head.extend(placed.iter().filter(|i| is_sampler_ptr(i)).cloned());
-    head.extend(after_sampler);
-    placed.retain(|i| op(i) != OP_TYPE_SAMPLER && !is_sampler_ptr(i));
-    let first_type = placed.iter().position(|i| (19..=39).contains(&op(i))).ok_or("no types")?;
-    placed.splice(first_type..first_type, head);
-    Ok(Some((assemble(header, sp.bound, &placed), splits)))
+    Ok(Some((order_globals(&assemble(header, sp.bound, &out)), splits)))
 }
 
 // ---------------------------------------------------------------------------------------

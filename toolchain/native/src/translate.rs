@@ -169,9 +169,6 @@ pub fn parse_spirv_with(words: &[u32], stage: Option<Stage>, sampler_offset: u32
         input = w;
         splits = s;
     }
-    if !gap_fills.is_empty() || !splits.is_empty() || !arrays.is_empty() {
-        input = spirv_pass::order_globals(&input);
-    }
     if let Some(path) = std::env::var_os("TOONFLECT_NATIVE_DUMP_NAGA_INPUT") {
         // checking the passes: the words naga reads (spirv-val / spirv-dis them); into a
         // folder, one file per module named by an FNV-1a hash of glslang's words
